@@ -1,0 +1,4 @@
+//! `rtl_model`: a cycle-level, bit-accurate model of the span-shading datapath, built on
+//! run-time fixed-point formats ([`fixed_point`]).
+
+pub mod fixed_point;
