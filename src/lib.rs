@@ -1,1 +1,11 @@
-//! spanshade library
+//! spanshade: a fixed-point hardware model of the paper's forward-difference Phong shading.
+//!
+//! The cycle-level datapath and the fixed-point arithmetic live in the `rtl_model` crate; this
+//! crate holds the float references, the workloads, the sweep, the tracer and the CLI.
+
+pub mod cli;
+pub mod commands;
+pub mod error;
+pub mod output;
+pub mod paper;
+pub mod reference;

@@ -30,17 +30,17 @@ macro_rules! oracle {
                 #[test]
                 fn add(a in any::<$Int>(), b in any::<$Int>()) {
                     let (x, y) = (Fix::from_bits(a), Fix::from_bits(b));
-                    check(ours(a).add(ours(b)), x.wrapping_add(y), x.saturating_add(y));
+                    check(ours(a).checked_add(ours(b)), x.wrapping_add(y), x.saturating_add(y));
                 }
                 #[test]
                 fn sub(a in any::<$Int>(), b in any::<$Int>()) {
                     let (x, y) = (Fix::from_bits(a), Fix::from_bits(b));
-                    check(ours(a).sub(ours(b)), x.wrapping_sub(y), x.saturating_sub(y));
+                    check(ours(a).checked_sub(ours(b)), x.wrapping_sub(y), x.saturating_sub(y));
                 }
                 #[test]
                 fn mul(a in any::<$Int>(), b in any::<$Int>()) {
                     let (x, y) = (Fix::from_bits(a), Fix::from_bits(b));
-                    check(ours(a).mul(ours(b)), x.wrapping_mul(y), x.saturating_mul(y));
+                    check(ours(a).checked_mul(ours(b)), x.wrapping_mul(y), x.saturating_mul(y));
                 }
                 #[test]
                 fn from_f64(v in prop_oneof![
@@ -148,7 +148,7 @@ proptest! {
     fn mul_any_formats_matches_plain_i128((a, b) in two_values(), dst in any_format(), (rnd, ovf) in mode()) {
         let src_frac = a.format().frac() + b.format().frac();
         let q = rescale(a.raw() * b.raw(), src_frac - dst.frac(), rnd);
-        let (got, got_o) = a.mul(b).unwrap().quantize(dst, rnd, ovf);
+        let (got, got_o) = a.checked_mul(b).unwrap().quantize(dst, rnd, ovf);
         prop_assert_eq!((got.raw(), got_o), fit(q, dst, ovf));
     }
 
@@ -160,7 +160,7 @@ proptest! {
         let x = a.raw() * (1i128 << (f - a.format().frac()));
         let y = b.raw() * (1i128 << (f - b.format().frac()));
         let q = rescale(if subtract { x - y } else { x + y }, f - dst.frac(), rnd);
-        let e = if subtract { a.sub(b) } else { a.add(b) };
+        let e = if subtract { a.checked_sub(b) } else { a.checked_add(b) };
         let (got, got_o) = e.unwrap().quantize(dst, rnd, ovf);
         prop_assert_eq!((got.raw(), got_o), fit(q, dst, ovf));
     }
@@ -171,7 +171,7 @@ proptest! {
         a in any_format().prop_flat_map(any_value), dst in any_format(), n in -8i32..=8, (rnd, ovf) in mode(),
     ) {
         let q = rescale(-a.raw(), a.format().frac() - n - dst.frac(), rnd);
-        let (got, got_o) = a.neg().unwrap().shl(n).quantize(dst, rnd, ovf);
+        let (got, got_o) = a.checked_neg().unwrap().scale_pow2(n).quantize(dst, rnd, ovf);
         prop_assert_eq!((got.raw(), got_o), fit(q, dst, ovf));
     }
 

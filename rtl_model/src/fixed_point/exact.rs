@@ -60,13 +60,10 @@ impl Exact {
             self.frac.checked_add(rhs.frac)?,
         ))
     }
-    /// Multiply by `2^n` (the binary point moves; no bit is lost).
-    pub fn shl(self, n: i32) -> Exact {
+    /// Multiply by `2^n`, `n` of either sign: a constant shift, where only the binary point
+    /// moves and no bit is lost.
+    pub fn scale_pow2(self, n: i32) -> Exact {
         Exact::new(self.mant, self.frac - n)
-    }
-    /// Divide by `2^n` (the binary point moves; no bit is lost).
-    pub fn shr(self, n: i32) -> Exact {
-        Exact::new(self.mant, self.frac + n)
     }
 
     /// Round into `dst` and apply the overflow mode; the flag says whether it overflowed.

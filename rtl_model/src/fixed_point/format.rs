@@ -34,7 +34,9 @@ pub enum FormatError {
     Width(i64),
     #[error("{0} fraction bits is out of range: a format has -64 to 127 fraction bits")]
     Frac(i64),
-    #[error("`{0}` is not a fixed-point format: expected s<W>f<F> or u<W>f<F>, e.g. s16f14, u12f0")]
+    #[error(
+        "`{0}` is not a fixed-point format: expected s<W>f<F> or u<W>f<F>, e.g. s16f14, u12f0"
+    )]
     Syntax(String),
 }
 
@@ -154,11 +156,13 @@ impl FromStr for Format {
             _ => return Err(syntax()),
         };
         let rest = &t[1..];
-        let (w, f) = rest
-            .split_once(['f', 'F'])
-            .ok_or_else(syntax)?;
+        let (w, f) = rest.split_once(['f', 'F']).ok_or_else(syntax)?;
         let is_int = |s: &str, neg_ok: bool| {
-            let digits = if neg_ok { s.strip_prefix('-').unwrap_or(s) } else { s };
+            let digits = if neg_ok {
+                s.strip_prefix('-').unwrap_or(s)
+            } else {
+                s
+            };
             !digits.is_empty() && digits.len() <= 12 && digits.bytes().all(|b| b.is_ascii_digit())
         };
         if !is_int(w, false) || !is_int(f, true) {
@@ -199,8 +203,13 @@ mod tests {
         assert_eq!("s65f0".parse::<Format>(), Err(FormatError::Width(65)));
         assert_eq!("s16f999".parse::<Format>(), Err(FormatError::Frac(999)));
         assert_eq!("s16f-65".parse::<Format>(), Err(FormatError::Frac(-65)));
-        for bad in ["x16f4", "", "s", "s16", "sf4", "s16f", "s-16f4", "s16f4x", "s1_6f4"] {
-            assert!(matches!(bad.parse::<Format>(), Err(FormatError::Syntax(_))), "{bad}");
+        for bad in [
+            "x16f4", "", "s", "s16", "sf4", "s16f", "s-16f4", "s16f4x", "s1_6f4",
+        ] {
+            assert!(
+                matches!(bad.parse::<Format>(), Err(FormatError::Syntax(_))),
+                "{bad}"
+            );
         }
     }
 

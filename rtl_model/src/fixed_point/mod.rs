@@ -50,13 +50,13 @@
 //! let (x, ovf) = Fx::from_f64(0.7071, f, OverflowMode::Sat).unwrap();
 //! assert_eq!((x.raw(), ovf), (11585, false)); // 0.7071 · 2^14 = 11585.1...
 //! // x·x is exact at 28 fraction bits, then rounded back into s16f14:
-//! let (sq, ovf) = x.mul(x).unwrap().quantize(f, Rounding::Nearest, OverflowMode::Sat);
+//! let (sq, ovf) = x.checked_mul(x).unwrap().quantize(f, Rounding::Nearest, OverflowMode::Sat);
 //! assert_eq!((sq.raw(), ovf), (8192, false)); // 11585² / 2^14 = 8191.9..., rounds to 8192 = 0.5
 //! // 1.5 + 1.5 = 3 does not fit s16f14's range [-2, 2):
 //! let (a, _) = Fx::from_f64(1.5, f, OverflowMode::Sat).unwrap();
-//! let (s, ovf) = a.add(a).unwrap().quantize(f, Rounding::Trunc, OverflowMode::Sat);
+//! let (s, ovf) = a.checked_add(a).unwrap().quantize(f, Rounding::Trunc, OverflowMode::Sat);
 //! assert_eq!((s.raw(), ovf), (32767, true)); // saturated to the largest value, and flagged
-//! let (w, ovf) = a.add(a).unwrap().quantize(f, Rounding::Trunc, OverflowMode::Wrap);
+//! let (w, ovf) = a.checked_add(a).unwrap().quantize(f, Rounding::Trunc, OverflowMode::Wrap);
 //! assert_eq!((w.raw(), ovf), (-16384, true)); // 3 wraps to 3 - 4 = -1, and is flagged
 //! ```
 

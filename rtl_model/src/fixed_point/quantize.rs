@@ -69,7 +69,7 @@ fn round_shift(mant: i128, s: u32, rounding: Rounding) -> i128 {
         // |mant| < 2^127 <= 2^(s-1): below half an LSB except for a negative value, whose floor
         // is -1 and whose distance to 0 is at most half; both nearest modes give 0 (see tests).
         return match rounding {
-            Rounding::Trunc => (mant < 0) as i128 * -1,
+            Rounding::Trunc => -((mant < 0) as i128),
             Rounding::Nearest | Rounding::Even => 0,
         };
     }
@@ -174,8 +174,17 @@ mod tests {
             assert_eq!(t, exact.floor() as i128);
             assert_eq!(n, (exact + 0.5).floor() as i128);
         }
-        assert_eq!(reciprocal_raw(8, Format::unsigned(4, -1), Nearest, Sat), (0, false));
-        assert_eq!(reciprocal_raw(4, Format::unsigned(4, 1), Even, Sat), (0, false)); // 0.5 tie
-        assert_eq!(reciprocal_raw(4, Format::unsigned(4, 1), Nearest, Sat), (1, false));
+        assert_eq!(
+            reciprocal_raw(8, Format::unsigned(4, -1), Nearest, Sat),
+            (0, false)
+        );
+        assert_eq!(
+            reciprocal_raw(4, Format::unsigned(4, 1), Even, Sat),
+            (0, false)
+        ); // 0.5 tie
+        assert_eq!(
+            reciprocal_raw(4, Format::unsigned(4, 1), Nearest, Sat),
+            (1, false)
+        );
     }
 }

@@ -39,9 +39,23 @@ impl Fx {
     /// assert_eq!(Fx::from_f64(100.0, f, OverflowMode::Sat).unwrap(), (Fx::from_raw(127, f).unwrap(), true));
     /// assert!(Fx::from_f64(f64::NAN, f, OverflowMode::Sat).is_err());
     /// ```
-    pub fn from_f64(v: f64, fmt: Format, overflow: OverflowMode) -> Result<(Fx, bool), FromF64Error> {
+    pub fn from_f64(
+        v: f64,
+        fmt: Format,
+        overflow: OverflowMode,
+    ) -> Result<(Fx, bool), FromF64Error> {
+        Self::from_f64_rounded(v, fmt, Rounding::Even, overflow)
+    }
+
+    /// As [`Fx::from_f64`], but rounding the (exact) `f64` value by `rounding`.
+    pub fn from_f64_rounded(
+        v: f64,
+        fmt: Format,
+        rounding: Rounding,
+        overflow: OverflowMode,
+    ) -> Result<(Fx, bool), FromF64Error> {
         let (mant, frac) = decompose(v)?;
-        let (raw, o) = quantize_raw(mant, frac, fmt, Rounding::Even, overflow);
+        let (raw, o) = quantize_raw(mant, frac, fmt, rounding, overflow);
         Ok((Fx { raw, fmt }, o))
     }
 
@@ -64,23 +78,25 @@ impl Fx {
         self.fmt.bit_pattern(self.raw)
     }
 
-    pub fn add(self, rhs: Fx) -> Option<Exact> {
+    /// The exact sum, or `None` if it needs more than 128 bits.
+    pub fn checked_add(self, rhs: Fx) -> Option<Exact> {
         self.exact().checked_add(rhs.exact())
     }
-    pub fn sub(self, rhs: Fx) -> Option<Exact> {
+    /// The exact difference, or `None` if it needs more than 128 bits.
+    pub fn checked_sub(self, rhs: Fx) -> Option<Exact> {
         self.exact().checked_sub(rhs.exact())
     }
-    pub fn mul(self, rhs: Fx) -> Option<Exact> {
+    /// The exact product, or `None` if it needs more than 128 bits.
+    pub fn checked_mul(self, rhs: Fx) -> Option<Exact> {
         self.exact().checked_mul(rhs.exact())
     }
-    pub fn neg(self) -> Option<Exact> {
+    /// The exact negation, or `None` if it needs more than 128 bits.
+    pub fn checked_neg(self) -> Option<Exact> {
         self.exact().checked_neg()
     }
-    pub fn shl(self, n: i32) -> Exact {
-        self.exact().shl(n)
-    }
-    pub fn shr(self, n: i32) -> Exact {
-        self.exact().shr(n)
+    /// The exact value times `2^n` (a constant shift: only the binary point moves).
+    pub fn scale_pow2(self, n: i32) -> Exact {
+        self.exact().scale_pow2(n)
     }
 }
 
@@ -110,7 +126,7 @@ mod tests {
 
     #[test]
     fn decompose_is_exact_for_normals_and_subnormals() {
-        for v in [1.0, -0.7071, 3.0e300, -5e-324, 1e-310, 123456.789] {
+        for v in [1.0, -0.7072, 3.0e300, -5e-324, 1e-310, 123456.789] {
             let (m, f) = decompose(v).unwrap();
             assert_eq!(Exact::new(m, f).to_f64(), v);
         }

@@ -1,0 +1,135 @@
+//! How the setup stage gets h = 1/sqrt(2(1 + r)): the ideal value, or a polynomial in r.
+
+use serde::{Deserialize, Serialize};
+use std::fmt;
+use std::str::FromStr;
+
+/// The paper's 2nd-order Chebyshev fit on r ∈ [0, 1], ascending powers (c0, c1, c2).
+pub const CHEB2: [f64; 3] = [0.705, -0.306, 0.103];
+/// The paper's 3rd-order Chebyshev fit on r ∈ [0, 1], ascending powers (c0 .. c3).
+pub const CHEB3: [f64; 4] = [0.707, -0.341, 0.193, -0.059];
+
+/// The h method. Text forms: `exact`, `cheb2`, `cheb3`, or `poly:c0,c1,...` (ascending powers).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "String", into = "String")]
+pub enum HMethod {
+    /// The ideal 1/sqrt(2(1 + r)) of the quantized r, quantized into h's format.
+    Exact,
+    Cheb2,
+    Cheb3,
+    /// User coefficients, ascending powers of r (for example a minimax fit).
+    Poly(Vec<f64>),
+}
+
+impl HMethod {
+    /// The polynomial's coefficients in ascending powers, or `None` for `exact`.
+    pub fn coefficients(&self) -> Option<&[f64]> {
+        match self {
+            HMethod::Exact => None,
+            HMethod::Cheb2 => Some(&CHEB2),
+            HMethod::Cheb3 => Some(&CHEB3),
+            HMethod::Poly(c) => Some(c),
+        }
+    }
+
+    /// Horner steps the setup stage spends on h (one clock each; `exact` takes one clock).
+    pub fn steps(&self) -> usize {
+        self.coefficients().map_or(1, |c| c.len() - 1).max(1)
+    }
+
+    /// h of r in f64: the float algorithm's h.
+    pub fn eval_f64(&self, r: f64) -> f64 {
+        match self.coefficients() {
+            None => 1.0 / (2.0 * (1.0 + r)).sqrt(),
+            Some(c) => c.iter().rev().fold(0.0, |acc, &ck| acc * r + ck),
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum HMethodError {
+    #[error(
+        "unknown h method `{0}`: expected exact, cheb2, cheb3 or poly:c0,c1,... (ascending powers)"
+    )]
+    Unknown(String),
+    #[error("h method `{0}`: a polynomial needs 2 to 8 finite coefficients")]
+    BadPoly(String),
+}
+
+impl FromStr for HMethod {
+    type Err = HMethodError;
+    fn from_str(s: &str) -> Result<Self, HMethodError> {
+        let t = s.trim();
+        match t.to_ascii_lowercase().as_str() {
+            "exact" => return Ok(HMethod::Exact),
+            "cheb2" => return Ok(HMethod::Cheb2),
+            "cheb3" => return Ok(HMethod::Cheb3),
+            _ => {}
+        }
+        let Some(list) = t.strip_prefix("poly:") else {
+            return Err(HMethodError::Unknown(s.to_string()));
+        };
+        let coeffs: Result<Vec<f64>, _> =
+            list.split(',').map(|c| c.trim().parse::<f64>()).collect();
+        match coeffs {
+            Ok(c) if (2..=8).contains(&c.len()) && c.iter().all(|v| v.is_finite()) => {
+                Ok(HMethod::Poly(c))
+            }
+            _ => Err(HMethodError::BadPoly(s.to_string())),
+        }
+    }
+}
+
+impl fmt::Display for HMethod {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            HMethod::Exact => f.write_str("exact"),
+            HMethod::Cheb2 => f.write_str("cheb2"),
+            HMethod::Cheb3 => f.write_str("cheb3"),
+            HMethod::Poly(c) => {
+                let list: Vec<String> = c.iter().map(|v| v.to_string()).collect();
+                write!(f, "poly:{}", list.join(","))
+            }
+        }
+    }
+}
+
+impl TryFrom<String> for HMethod {
+    type Error = HMethodError;
+    fn try_from(s: String) -> Result<Self, HMethodError> {
+        s.parse()
+    }
+}
+
+impl From<HMethod> for String {
+    fn from(h: HMethod) -> String {
+        h.to_string()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn text_forms_round_trip() {
+        for h in [
+            HMethod::Exact,
+            HMethod::Cheb2,
+            HMethod::Cheb3,
+            HMethod::Poly(vec![0.7, -0.3, 0.1]),
+        ] {
+            assert_eq!(h.to_string().parse::<HMethod>().unwrap(), h);
+        }
+        assert!("cheb4".parse::<HMethod>().is_err());
+        assert!("poly:1".parse::<HMethod>().is_err());
+        assert!("poly:1,x".parse::<HMethod>().is_err());
+    }
+
+    #[test]
+    fn polynomials_are_close_to_h_at_their_ends() {
+        assert!((HMethod::Cheb3.eval_f64(1.0) - 0.5).abs() < 1e-3);
+        assert!((HMethod::Cheb2.eval_f64(0.0) - 0.5f64.sqrt()).abs() < 3e-3);
+        assert_eq!(HMethod::Exact.eval_f64(1.0), 0.5);
+    }
+}

@@ -1,0 +1,43 @@
+//! The command line: one `clap` parser, one dispatch, one `Error: ...` line on failure.
+
+use crate::commands;
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+#[derive(Parser, Debug)]
+#[command(
+    name = "spanshade",
+    version,
+    about = "Fixed-point hardware model of forward-difference Phong span shading"
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Quantize decimal values into a fixed-point format ("what is 0.7071 in s16f14?").
+    Quantize(commands::quantize::QuantizeArgs),
+    /// Reproduce the paper's accuracy claims side by side, computed.
+    Paper(commands::paper::PaperArgs),
+}
+
+/// Parse the arguments, run the command, report an error on one line.
+pub fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("Error: {e:#}");
+            ExitCode::from(crate::error::exit_code(&e))
+        }
+    }
+}
+
+pub fn run(cli: Cli) -> anyhow::Result<()> {
+    match cli.command {
+        Command::Quantize(a) => commands::quantize::run(a),
+        Command::Paper(a) => commands::paper::run(a),
+    }
+}

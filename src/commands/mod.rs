@@ -1,0 +1,15 @@
+//! One module per subcommand: its flags, their validation, and its run.
+
+pub mod paper;
+pub mod quantize;
+
+use std::io::Write;
+
+/// Write a command's output to stdout, turning a closed pipe into a quiet success.
+pub fn print_bytes(bytes: &[u8]) -> anyhow::Result<()> {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(bytes).and_then(|_| out.flush()) {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        other => Ok(other?),
+    }
+}

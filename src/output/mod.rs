@@ -1,0 +1,47 @@
+//! Output formats for row records: one file per format, one entry point.
+//!
+//! A command builds a `Vec` of serde records; [`render`] turns them into a readable table, CSV
+//! (header from the field names) or JSON (an array of objects with the same fields).
+
+mod csv;
+mod json;
+mod table;
+
+use serde::Serialize;
+
+/// `--format` of the commands that print records.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum, Default)]
+pub enum OutputFormat {
+    #[default]
+    Table,
+    Csv,
+    Json,
+}
+
+/// An exporter turns records into the bytes of one output format.
+pub trait Exporter {
+    fn export<T: Serialize>(&self, rows: &[T]) -> anyhow::Result<Vec<u8>>;
+}
+
+/// The records in `format`.
+pub fn render<T: Serialize>(format: OutputFormat, rows: &[T]) -> anyhow::Result<Vec<u8>> {
+    match format {
+        OutputFormat::Table => table::TableExporter.export(rows),
+        OutputFormat::Csv => csv::CsvExporter.export(rows),
+        OutputFormat::Json => json::JsonExporter.export(rows),
+    }
+}
+
+/// A float for a human: 6 significant digits, exponent form only when very small or large.
+pub fn human_f64(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return v.to_string();
+    }
+    let a = v.abs();
+    if (1e-4..1e6).contains(&a) {
+        let digits = (5 - a.log10().floor() as i32).max(0) as usize;
+        format!("{v:.digits$}")
+    } else {
+        format!("{v:.5e}")
+    }
+}

@@ -1,0 +1,34 @@
+//! Plain f64 3-vectors as arrays: the few operations the references need.
+
+pub type V3 = [f64; 3];
+
+pub fn add(a: V3, b: V3) -> V3 {
+    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
+}
+pub fn sub(a: V3, b: V3) -> V3 {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+pub fn scale(a: V3, k: f64) -> V3 {
+    [a[0] * k, a[1] * k, a[2] * k]
+}
+pub fn dot(a: V3, b: V3) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+pub fn norm(a: V3) -> f64 {
+    dot(a, a).sqrt()
+}
+pub fn normalize(a: V3) -> V3 {
+    scale(a, 1.0 / norm(a))
+}
+pub fn cross(a: V3, b: V3) -> V3 {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// Angle between two vectors in degrees, by atan2(|a×b|, a·b): accurate near 0 and 180°.
+pub fn angle_deg(a: V3, b: V3) -> f64 {
+    norm(cross(a, b)).atan2(dot(a, b)).to_degrees()
+}

@@ -1,0 +1,29 @@
+//! Helpers shared by the CLI integration tests.
+#![allow(dead_code)]
+
+use std::process::{Command, Output};
+
+/// Run the `spanshade` binary with `args`.
+pub fn spanshade(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_spanshade"))
+        .args(args)
+        .output()
+        .expect("run spanshade")
+}
+
+pub fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+pub fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// The command failed with exit status `code`, one `Error:` line naming `needle`, and no panic.
+pub fn assert_fails_naming(args: &[&str], code: i32, needle: &str) {
+    let o = spanshade(args);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(code), "{args:?}: {err}");
+    assert!(!err.contains("panicked"), "{args:?} panicked: {err}");
+    assert!(err.contains(needle), "{args:?}: `{needle}` not in: {err}");
+}
