@@ -2,4 +2,8 @@
 //! run-time fixed-point formats ([`fixed_point`]).
 
 pub mod config;
+pub mod datapath;
 pub mod fixed_point;
+
+pub use config::DatapathConfig;
+pub use datapath::Datapath;

@@ -1,5 +1,169 @@
-//! The design point: a format per register, the modes, the h and iteration methods.
+//! The design point: a format per register, the modes, the h and iteration methods, and the
+//! maximum span length. Loads from and saves to TOML.
 
+mod formats;
 mod h_method;
+mod iter_method;
+mod reg;
+mod widths;
 
+pub use formats::{auto_guard_w, Formats};
 pub use h_method::{HMethod, HMethodError, CHEB2, CHEB3};
+pub use iter_method::{IterMethod, UnknownIterMethod};
+pub use reg::{RegId, UnknownRegister, NREG};
+
+use crate::fixed_point::{FormatError, OverflowMode, Rounding};
+use serde::{Deserialize, Serialize};
+
+/// The largest span length a design point may have (a 24-bit pixel counter).
+pub const MAX_LEN_LIMIT: u32 = 1 << 24;
+
+/// The default: 14 fraction bits everywhere (inputs s16f14), spans up to 256 pixels, cheb2 h,
+/// forward differences, round to nearest, saturate.
+pub const DEFAULT_FRAC: u32 = 14;
+pub const DEFAULT_MAX_LEN: u32 = 256;
+
+/// A complete design point of the datapath.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DatapathConfig {
+    /// Longest span the unit accepts (the pixel counter counts 0 ..= max_len - 1).
+    pub max_len: u32,
+    pub h: HMethod,
+    pub iter: IterMethod,
+    pub rounding: Rounding,
+    pub overflow: OverflowMode,
+    pub formats: Formats,
+}
+
+/// Why a design point cannot be built.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ConfigError {
+    #[error("max_len {0} is out of range: a span unit takes spans of 1 to {MAX_LEN_LIMIT} pixels")]
+    MaxLen(u64),
+    #[error("--frac {0} is out of range: the shorthand takes 1 to 60 fraction bits")]
+    Frac(i64),
+    #[error("register {reg}: {source}")]
+    Format { reg: String, source: FormatError },
+    #[error(transparent)]
+    UnknownRegister(#[from] UnknownRegister),
+    #[error(
+        "the exact intermediate of {op} needs {bits} bits, more than the model's 128: \
+         narrow those registers or bring their binary points closer"
+    )]
+    TooWide { op: &'static str, bits: u32 },
+    #[error("invalid design point TOML: {0}")]
+    Toml(String),
+}
+
+impl Default for DatapathConfig {
+    fn default() -> Self {
+        DatapathConfig::from_frac(DEFAULT_FRAC, None, None, DEFAULT_MAX_LEN)
+            .expect("the default design point is valid")
+    }
+}
+
+impl DatapathConfig {
+    /// The `--frac F` design point (see [`Formats::from_frac`]) with default modes and methods.
+    pub fn from_frac(
+        frac: u32,
+        guard_w: Option<u32>,
+        guard_d: Option<u32>,
+        max_len: u32,
+    ) -> Result<Self, ConfigError> {
+        let cfg = DatapathConfig {
+            max_len,
+            h: HMethod::Cheb2,
+            iter: IterMethod::Fdiff,
+            rounding: Rounding::Nearest,
+            overflow: OverflowMode::Sat,
+            formats: Formats::from_frac(frac, guard_w, guard_d, max_len)?,
+        };
+        cfg.validate()?;
+        Ok(cfg)
+    }
+
+    /// Everything that cannot be built is rejected here; a register merely too narrow for its
+    /// values is allowed (its overflows are counted).
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        if self.max_len == 0 || self.max_len > MAX_LEN_LIMIT {
+            return Err(ConfigError::MaxLen(self.max_len.into()));
+        }
+        widths::check(self)
+    }
+
+    /// Bits of the pixel counter: enough for 0 ..= max_len - 1.
+    pub fn counter_bits(&self) -> u32 {
+        (32 - (self.max_len.max(2) - 1).leading_zeros()).max(1)
+    }
+
+    /// Set one register's format from `REG=FMT` (as `--fmt W=s26f24`).
+    pub fn apply_override(&mut self, spec: &str) -> Result<(), ConfigError> {
+        let (reg, fmt) = spec.split_once('=').ok_or_else(|| ConfigError::Format {
+            reg: spec.to_string(),
+            source: FormatError::Syntax(format!("{spec} (expected REG=FMT, e.g. W=s26f24)")),
+        })?;
+        let reg: RegId = reg.parse()?;
+        let fmt = fmt.parse().map_err(|e| ConfigError::Format {
+            reg: reg.name().to_string(),
+            source: e,
+        })?;
+        self.formats.set(reg, fmt);
+        Ok(())
+    }
+
+    pub fn from_toml_str(text: &str) -> Result<Self, ConfigError> {
+        let cfg: DatapathConfig =
+            toml::from_str(text).map_err(|e| ConfigError::Toml(e.to_string()))?;
+        cfg.validate()?;
+        Ok(cfg)
+    }
+
+    pub fn to_toml_string(&self) -> String {
+        toml::to_string(self).expect("a design point serializes")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn toml_round_trips_and_rejects_unknown_registers() {
+        let mut cfg = DatapathConfig::default();
+        cfg.h = HMethod::Poly(vec![0.7, -0.3, 0.1]);
+        cfg.apply_override("W=s26f24").unwrap();
+        let text = cfg.to_toml_string();
+        assert_eq!(DatapathConfig::from_toml_str(&text).unwrap(), cfg);
+        let bad = text.replace("[formats]", "[formats]\nZ = \"s8f4\"");
+        assert!(DatapathConfig::from_toml_str(&bad)
+            .unwrap_err()
+            .to_string()
+            .contains('Z'));
+        assert!(DatapathConfig::from_toml_str("max_len = ").is_err());
+    }
+
+    #[test]
+    fn overrides_name_what_is_wrong() {
+        let mut cfg = DatapathConfig::default();
+        assert!(cfg
+            .apply_override("Z=s8f4")
+            .unwrap_err()
+            .to_string()
+            .contains("`Z`"));
+        assert!(cfg
+            .apply_override("W=s99f4")
+            .unwrap_err()
+            .to_string()
+            .contains("register W"));
+        assert!(cfg.apply_override("W").is_err());
+    }
+
+    #[test]
+    fn max_len_is_checked() {
+        let mut cfg = DatapathConfig::default();
+        cfg.max_len = 0;
+        assert_eq!(cfg.validate(), Err(ConfigError::MaxLen(0)));
+        assert_eq!(DatapathConfig::default().counter_bits(), 8);
+    }
+}

@@ -1,0 +1,96 @@
+//! Static check that every exact intermediate of the datapath fits the model's `i128`.
+//!
+//! It follows the order of operations documented in `crate::datapath` with magnitudes only:
+//! a product needs the sum of its operands' magnitude bits, a sum one bit more than its larger
+//! aligned operand.
+
+use super::{ConfigError, DatapathConfig, IterMethod};
+use crate::fixed_point::Format;
+
+#[derive(Clone, Copy)]
+struct Bits {
+    mag: u32,
+    frac: i32,
+}
+
+fn of(f: Format) -> Bits {
+    Bits {
+        mag: f.magnitude_bits(),
+        frac: f.frac(),
+    }
+}
+
+fn mul(a: Bits, b: Bits) -> Bits {
+    Bits {
+        mag: a.mag + b.mag,
+        frac: a.frac + b.frac,
+    }
+}
+
+fn add(a: Bits, b: Bits) -> Bits {
+    let f = a.frac.max(b.frac);
+    let ma = a.mag as i64 + (f - a.frac) as i64;
+    let mb = b.mag as i64 + (f - b.frac) as i64;
+    Bits {
+        mag: (ma.max(mb) + 1).min(u32::MAX as i64) as u32,
+        frac: f,
+    }
+}
+
+fn fits(op: &'static str, b: Bits) -> Result<Bits, ConfigError> {
+    if b.mag > 127 {
+        Err(ConfigError::TooWide {
+            op,
+            bits: b.mag + 1,
+        })
+    } else {
+        Ok(b)
+    }
+}
+
+pub fn check(cfg: &DatapathConfig) -> Result<(), ConfigError> {
+    let f = &cfg.formats;
+    let (inp, r, h, coef, s, g, p, dt) = (
+        of(f.input),
+        of(f.r),
+        of(f.h),
+        of(f.coef),
+        of(f.s),
+        of(f.g),
+        of(f.p),
+        of(f.dt),
+    );
+    let prod = fits("r = Nl·Np", mul(inp, inp))?;
+    fits("r = Nl·Np", add(add(prod, prod), prod))?;
+    if cfg.h.coefficients().is_some() {
+        fits("h = c·r + c (first Horner step)", add(mul(coef, r), coef))?;
+        fits("h = h·r + c", add(mul(h, r), coef))?;
+    }
+    fits("S = Nl + Np", add(inp, inp))?;
+    let four_h = Bits {
+        mag: h.mag,
+        frac: h.frac - 2,
+    };
+    let k = fits("2 - 4h", add(Bits { mag: 2, frac: 0 }, four_h))?;
+    fits("G = (2 - 4h)·S", mul(k, s))?;
+    fits("P = (Np - Nl) - G", add(add(inp, inp), g))?;
+    let gdt = fits("G·dt", mul(g, dt))?;
+    fits("W0 = (G·dt + P)·dt", mul(add(gdt, p), dt))?;
+    fits("D = 2·G·dt·dt", mul(gdt, dt))?;
+    match cfg.iter {
+        IterMethod::Fdiff => {
+            fits("N + W", add(of(f.n), of(f.w)))?;
+            fits("W + D", add(of(f.w), of(f.d)))?;
+        }
+        IterMethod::Horner => {
+            let counter = Bits {
+                mag: cfg.counter_bits(),
+                frac: 0,
+            };
+            fits("t = i·dt", mul(counter, dt))?;
+            fits("A = G·t + P", add(mul(g, of(f.t)), p))?;
+            fits("N = A·t + Q", add(mul(of(f.a), of(f.t)), of(f.q)))?;
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,215 @@
+//! The span-shading datapath: a setup stage and an accumulating-adder iteration stage.
+//!
+//! This page is the specification an RTL implementation follows. Every register has its own
+//! format (see [`crate::config::Formats`]); every operation below is computed **exactly** (in a
+//! 128-bit intermediate, see [`crate::fixed_point`]) and rounded **once**, into the format of the
+//! register it is written to, by the design point's rounding mode, then the overflow mode is
+//! applied and any overflow is counted against that register ([`SpanOverflow`]). Vectors are
+//! three independent components x, y, z computed alike. `q_X(e)` below means "the exact value
+//! `e` quantized into register X's format".
+//!
+//! # Inputs (cycle 0)
+//! On a clock edge with `in_valid && in_ready`, the setup stage latches Nl, Np (raw words of the
+//! `in` format) and `len` (1 ..= `max_len`). A float normal is converted to `in` by
+//! nearest-even rounding before it reaches the unit; an out-of-range component counts as an `in`
+//! overflow at cycle 0.
+//!
+//! # Setup stage (one step per clock, `setup_latency()` clocks)
+//! 1. **prep**: `r = q_r(Nl.x·Np.x + Nl.y·Np.y + Nl.z·Np.z)` (one rounding for the whole dot
+//!    product); `S = q_S(Nl + Np)`; `dt = ROM(len)`, a reciprocal ROM whose entry for `len >= 2`
+//!    is `1/(len - 1)` rounded from the exact rational by the rounding mode into `dt`, and for
+//!    `len = 1` is 0.
+//! 2. **h**, one clock per Horner step. For a polynomial `c0 + c1·r + … + cn·rⁿ` the coefficients
+//!    are ROM constants, rounded to nearest-even into `coef` when the design is built (an
+//!    overflow there counts against `coef` in every span, at the first h cycle). Step 1:
+//!    `h = q_h(cn·r + c(n-1))`; step j: `h = q_h(h·r + c(n-j))`; n steps in all (cheb2: 2,
+//!    cheb3: 3). For `exact` h, one step: `h = q_h(1/sqrt(2(1 + r)))` where the ideal value is
+//!    evaluated in IEEE-754 double precision from r's exact value (two correctly rounded
+//!    operations, so the result is the same on every platform) and then rounded into `h` by the
+//!    rounding mode; where `1 + r <= 0` the ideal value is infinite: `h` takes its format's
+//!    largest value under either overflow mode, and the overflow is counted.
+//! 3. **G**: `G = q_G((2 - 4h)·S)` (2 - 4h is exact: a shift and a subtraction).
+//! 4. **P, Q**: `P = q_P((Np - Nl) - G)`; `Q = q_Q(Nl)`.
+//! 5. **W0, D**: with the exact product `G·dt` (not rounded), `W0 = q_W((G·dt + P)·dt)` and
+//!    `D = q_D(2·(G·dt)·dt)`.
+//!
+//! The setup registers are the **shadow bank**: after the last step they hold the span's
+//! coefficients until the iteration stage loads them, and the setup stage accepts the next span
+//! on the very edge they are loaded (double buffering).
+//!
+//! # Iteration stage (one pixel per clock)
+//! On the edge after the shadow bank fills (or after the current span's last pixel), the
+//! iteration stage loads G, P, Q, dt, len, W = W0, D, sets the pixel counter `i = 0` and
+//! computes pixel 0. Then one pixel per edge, `i = 1 ..= len - 1`:
+//! * `fdiff`: pixel 0 is `N = q_N(Q)`; then `N = q_N(N + W)` and, on the same edge, `W = q_W(W
+//!   + D)` (so pixel k+1 is pixel k plus the W of pixel k). D is constant.
+//! * `horner`: `t = q_t(i·dt)`, `A = q_A(G·t + P)`, `N = q_N(A·t + Q)`, for every pixel from
+//!   `i = 0` (t and A are wires with their own rounding, not registers).
+//!
+//! `out_valid` is high in every cycle N holds a pixel. A span of length 1 emits `q_N(Nl)`.
+//!
+//! # Timing
+//! Setup takes `L = 4 + (h steps)` clocks: 5 for `exact`, 6 for `cheb2`, 7 for `cheb3`. A span
+//! accepted at edge `e` has its pixel 0 in N after edge `e + L + 1` and pixel i after
+//! `e + L + 1 + i`. `in_ready` is high when the setup stage is idle and its bank is empty or is
+//! being loaded on this edge. Spans of length `len > L` therefore stream back to back at one
+//! pixel per clock; a shorter span leaves `L + 1 - len` idle cycles after it.
+//!
+//! # Drivers
+//! [`Simulator`] is the cycle driver: the pure next-state function [`next_state`] from the
+//! registers and inputs to the next registers, committed at each edge, with an [`Observer`] that
+//! sees the registers after every edge. [`Datapath::run_span`] is the batch driver for sweeps:
+//! the same setup steps and the same pixel step, called in a loop without the pipeline control.
+
+mod batch;
+mod cycle;
+mod iterate;
+mod overflow;
+mod regs;
+mod setup;
+mod span;
+
+pub use cycle::{
+    next_state, CycleView, Inputs, NoObserver, Observer, Outputs, Simulator, StreamSummary,
+};
+pub use overflow::SpanOverflow;
+pub use regs::{IterRegs, Regs, SetupRegs};
+pub use span::{SpanError, SpanInput, Vec3Raw};
+
+use crate::config::{ConfigError, DatapathConfig, RegId, NREG};
+use crate::fixed_point::{quantize_raw, Exact, Format, Fx, OverflowMode, Rounding};
+
+/// A setup clock.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SetupStep {
+    Prep,
+    /// Horner step j (0-based) of h, or the one `exact` step.
+    H(usize),
+    G,
+    PQ,
+    Diff,
+}
+
+impl SetupStep {
+    pub fn name(self) -> &'static str {
+        match self {
+            SetupStep::Prep => "prep",
+            SetupStep::H(_) => "h",
+            SetupStep::G => "G",
+            SetupStep::PQ => "PQ",
+            SetupStep::Diff => "W0D",
+        }
+    }
+}
+
+/// A validated design point, ready to run.
+#[derive(Clone, Debug)]
+pub struct Datapath {
+    cfg: DatapathConfig,
+    fmt: [Format; NREG],
+    rounding: Rounding,
+    overflow: OverflowMode,
+    /// Polynomial coefficients of h, raw in `coef`, ascending powers (empty for exact h).
+    coef: Vec<i128>,
+    coef_overflows: u32,
+    schedule: Vec<SetupStep>,
+}
+
+const CHECKED: &str = "exact intermediate exceeds 128 bits despite the design-point width check";
+
+impl Datapath {
+    pub fn new(cfg: DatapathConfig) -> Result<Datapath, ConfigError> {
+        cfg.validate()?;
+        let mut fmt = [cfg.formats.input; NREG];
+        for r in RegId::ALL {
+            fmt[r.index()] = cfg.formats.get(r);
+        }
+        let mut coef = Vec::new();
+        let mut coef_overflows = 0;
+        for &c in cfg.h.coefficients().unwrap_or(&[]) {
+            let (x, o) = Fx::from_f64(c, cfg.formats.coef, cfg.overflow)
+                .expect("coefficients are finite (checked when parsed)");
+            coef.push(x.raw());
+            coef_overflows += o as u32;
+        }
+        let mut schedule = vec![SetupStep::Prep];
+        schedule.extend((0..cfg.h.steps()).map(SetupStep::H));
+        schedule.extend([SetupStep::G, SetupStep::PQ, SetupStep::Diff]);
+        Ok(Datapath {
+            rounding: cfg.rounding,
+            overflow: cfg.overflow,
+            cfg,
+            fmt,
+            coef,
+            coef_overflows,
+            schedule,
+        })
+    }
+
+    pub fn config(&self) -> &DatapathConfig {
+        &self.cfg
+    }
+
+    pub fn format(&self, r: RegId) -> Format {
+        self.fmt[r.index()]
+    }
+
+    /// Clocks the setup stage takes (L in the crate docs).
+    pub fn setup_latency(&self) -> u32 {
+        self.schedule.len() as u32
+    }
+
+    /// Clocks from the accepting edge to pixel 0 in N (L + 1).
+    pub fn latency(&self) -> u32 {
+        self.setup_latency() + 1
+    }
+
+    /// The setup steps in clock order.
+    pub fn schedule(&self) -> &[SetupStep] {
+        &self.schedule
+    }
+
+    /// The raw coefficients of h in `coef` (ascending powers), and how many overflowed.
+    pub fn coefficients(&self) -> (&[i128], u32) {
+        (&self.coef, self.coef_overflows)
+    }
+
+    /// The span-relative cycle of pixel `i`.
+    #[inline]
+    pub fn pixel_cycle(&self, i: u32) -> u32 {
+        self.latency() + i
+    }
+
+    /// A raw word of `reg`'s format as an exact value.
+    #[inline]
+    fn ex(&self, reg: RegId, raw: i128) -> Exact {
+        Exact::new(raw, self.fmt[reg.index()].frac())
+    }
+
+    /// Quantize `e` into `reg`, counting an overflow at `cycle`.
+    #[inline]
+    fn q(&self, reg: RegId, e: Exact, ovf: &mut SpanOverflow, cycle: u32) -> i128 {
+        let (raw, o) = quantize_raw(
+            e.mant(),
+            e.frac(),
+            self.fmt[reg.index()],
+            self.rounding,
+            self.overflow,
+        );
+        ovf.note(reg, cycle, o);
+        raw
+    }
+}
+
+#[inline]
+fn add(a: Exact, b: Exact) -> Exact {
+    a.checked_add(b).expect(CHECKED)
+}
+#[inline]
+fn sub(a: Exact, b: Exact) -> Exact {
+    a.checked_sub(b).expect(CHECKED)
+}
+#[inline]
+fn mul(a: Exact, b: Exact) -> Exact {
+    a.checked_mul(b).expect(CHECKED)
+}

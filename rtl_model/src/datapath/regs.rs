@@ -1,0 +1,77 @@
+//! The registers: the only state of the datapath.
+
+use super::overflow::SpanOverflow;
+use super::span::{SpanInput, Vec3Raw};
+
+/// The setup stage's registers. They are also the shadow coefficient bank: when setup is done
+/// they hold the next span's G, P, Q, Δt, W0 and D until the iteration stage loads them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub struct SetupRegs {
+    /// Sequence number of the span in these registers (for accounting, not hardware).
+    pub span: u64,
+    pub nl: Vec3Raw,
+    pub np: Vec3Raw,
+    pub len: u32,
+    pub r: i128,
+    pub h: i128,
+    pub s: Vec3Raw,
+    pub dt: i128,
+    pub g: Vec3Raw,
+    pub p: Vec3Raw,
+    pub q: Vec3Raw,
+    /// W0, in W's format.
+    pub w0: Vec3Raw,
+    pub d: Vec3Raw,
+    pub ovf: SpanOverflow,
+}
+
+impl SetupRegs {
+    /// The input latch (cycle 0 of a span).
+    pub fn accept(input: &SpanInput, span: u64) -> SetupRegs {
+        let mut s = SetupRegs {
+            span,
+            nl: input.nl,
+            np: input.np,
+            len: input.len,
+            ..SetupRegs::default()
+        };
+        for _ in 0..input.in_overflows {
+            s.ovf.record(crate::config::RegId::In, 0);
+        }
+        s
+    }
+}
+
+/// The iteration stage's registers: the active coefficient bank and the difference engine.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub struct IterRegs {
+    pub span: u64,
+    pub len: u32,
+    /// The pixel counter: index of the pixel now in N.
+    pub i: u32,
+    pub g: Vec3Raw,
+    pub p: Vec3Raw,
+    pub q: Vec3Raw,
+    pub dt: i128,
+    pub w: Vec3Raw,
+    pub d: Vec3Raw,
+    pub n: Vec3Raw,
+    pub ovf: SpanOverflow,
+}
+
+/// The whole machine state after a clock edge.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub struct Regs {
+    pub setup: SetupRegs,
+    /// 0: setup idle; k: setup step k runs at the next edge.
+    pub step: u8,
+    /// The shadow bank (the setup registers) holds a finished span.
+    pub shadow_full: bool,
+    pub iter: IterRegs,
+    /// The iteration stage holds a span.
+    pub busy: bool,
+    /// N holds a valid pixel (pixel `iter.i` of span `iter.span`).
+    pub out_valid: bool,
+    /// Sequence number the next accepted span gets.
+    pub next_span: u64,
+}

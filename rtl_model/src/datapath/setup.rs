@@ -1,0 +1,108 @@
+//! The setup stage's steps: one function per clock, shared by both drivers.
+
+use super::{add, mul, sub, Datapath, SetupRegs, SetupStep};
+use crate::config::RegId;
+use crate::fixed_point::{reciprocal_raw, Exact, Fx};
+
+impl Datapath {
+    /// Run setup step number `k` (0-based, at span cycle k + 1) on the setup registers.
+    pub fn setup_step(&self, k: usize, s: &mut SetupRegs) {
+        let cycle = k as u32 + 1;
+        match self.schedule()[k] {
+            SetupStep::Prep => self.prep(s, cycle),
+            SetupStep::H(j) => self.h_step(j, s, cycle),
+            SetupStep::G => {
+                let four_h = self.ex(RegId::H, s.h).scale_pow2(2);
+                let k2 = sub(Exact::new(2, 0), four_h);
+                for c in 0..3 {
+                    let e = mul(k2, self.ex(RegId::S, s.s[c]));
+                    s.g[c] = self.q(RegId::G, e, &mut s.ovf, cycle);
+                }
+            }
+            SetupStep::PQ => {
+                for c in 0..3 {
+                    let diff = sub(self.ex(RegId::In, s.np[c]), self.ex(RegId::In, s.nl[c]));
+                    let e = sub(diff, self.ex(RegId::G, s.g[c]));
+                    s.p[c] = self.q(RegId::P, e, &mut s.ovf, cycle);
+                    s.q[c] = self.q(RegId::Q, self.ex(RegId::In, s.nl[c]), &mut s.ovf, cycle);
+                }
+            }
+            SetupStep::Diff => {
+                let dt = self.ex(RegId::Dt, s.dt);
+                for c in 0..3 {
+                    let gdt = mul(self.ex(RegId::G, s.g[c]), dt);
+                    let w0 = mul(add(gdt, self.ex(RegId::P, s.p[c])), dt);
+                    s.w0[c] = self.q(RegId::W, w0, &mut s.ovf, cycle);
+                    let d = mul(gdt, dt).scale_pow2(1);
+                    s.d[c] = self.q(RegId::D, d, &mut s.ovf, cycle);
+                }
+            }
+        }
+    }
+
+    fn prep(&self, s: &mut SetupRegs, cycle: u32) {
+        let mut dot = Exact::new(0, 0);
+        for c in 0..3 {
+            let p = mul(self.ex(RegId::In, s.nl[c]), self.ex(RegId::In, s.np[c]));
+            dot = add(dot, p);
+        }
+        s.r = self.q(RegId::R, dot, &mut s.ovf, cycle);
+        for c in 0..3 {
+            let e = add(self.ex(RegId::In, s.nl[c]), self.ex(RegId::In, s.np[c]));
+            s.s[c] = self.q(RegId::S, e, &mut s.ovf, cycle);
+        }
+        s.dt = if s.len >= 2 {
+            let (raw, o) = reciprocal_raw(
+                (s.len - 1) as u64,
+                self.format(RegId::Dt),
+                self.config().rounding,
+                self.config().overflow,
+            );
+            s.ovf.note(RegId::Dt, cycle, o);
+            raw
+        } else {
+            0
+        };
+    }
+
+    fn h_step(&self, j: usize, s: &mut SetupRegs, cycle: u32) {
+        let (coef, coef_overflows) = self.coefficients();
+        if coef.is_empty() {
+            s.h = self.exact_h(s, cycle);
+            return;
+        }
+        let n = coef.len() - 1;
+        if j == 0 {
+            for _ in 0..coef_overflows {
+                s.ovf.record(RegId::Coef, cycle);
+            }
+        }
+        let acc = if j == 0 {
+            self.ex(RegId::Coef, coef[n])
+        } else {
+            self.ex(RegId::H, s.h)
+        };
+        let e = add(
+            mul(acc, self.ex(RegId::R, s.r)),
+            self.ex(RegId::Coef, coef[n - 1 - j]),
+        );
+        s.h = self.q(RegId::H, e, &mut s.ovf, cycle);
+    }
+
+    /// The ideal h of r's exact value, in f64 (correctly rounded sqrt and divide), then rounded.
+    fn exact_h(&self, s: &mut SetupRegs, cycle: u32) -> i128 {
+        let fmt = self.format(RegId::H);
+        let r = self.ex(RegId::R, s.r).to_f64();
+        let ideal = 1.0 / (2.0 * (1.0 + r)).sqrt();
+        match Fx::from_f64_rounded(ideal, fmt, self.config().rounding, self.config().overflow) {
+            Ok((x, o)) if ideal > 0.0 => {
+                s.ovf.note(RegId::H, cycle, o);
+                x.raw()
+            }
+            _ => {
+                s.ovf.record(RegId::H, cycle);
+                fmt.max_raw()
+            }
+        }
+    }
+}
