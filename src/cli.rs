@@ -21,6 +21,10 @@ pub enum Command {
     Quantize(commands::quantize::QuantizeArgs),
     /// Reproduce the paper's accuracy claims side by side, computed.
     Paper(commands::paper::PaperArgs),
+    /// Run one span through the datapath and print every pixel beside slerp.
+    Span(commands::span::SpanArgs),
+    /// Print a design point (the default, or the one the flags describe) as TOML.
+    Config(commands::config::ConfigArgs),
 }
 
 /// Parse the arguments, run the command, report an error on one line.
@@ -39,5 +43,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Quantize(a) => commands::quantize::run(a),
         Command::Paper(a) => commands::paper::run(a),
+        Command::Span(a) => commands::span::run(a),
+        Command::Config(a) => commands::config::run(a),
     }
 }

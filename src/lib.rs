@@ -5,7 +5,9 @@
 
 pub mod cli;
 pub mod commands;
+pub mod design;
 pub mod error;
+pub mod metrics;
 pub mod output;
 pub mod paper;
 pub mod reference;

@@ -257,14 +257,17 @@ fn unit() -> impl Strategy<Value = [f64; 3]> {
         })
 }
 
-fn spans(dp: &Datapath, raw: &[([f64; 3], [f64; 3], u32)]) -> Vec<SpanInput> {
+fn spans(dp: &Datapath, raw: &[RawSpan]) -> Vec<SpanInput> {
     let max = dp.config().max_len;
     raw.iter()
         .map(|&(nl, np, len)| dp.span_from_f64(nl, np, (len % max + 1) as u64).unwrap())
         .collect()
 }
 
-fn case() -> impl Strategy<Value = (DatapathConfig, Vec<([f64; 3], [f64; 3], u32)>)> {
+/// End normals and a raw length (reduced modulo the design's maximum).
+type RawSpan = ([f64; 3], [f64; 3], u32);
+
+fn case() -> impl Strategy<Value = (DatapathConfig, Vec<RawSpan>)> {
     (
         design_point(),
         prop::collection::vec((unit(), unit(), 0u32..400), 1..5),

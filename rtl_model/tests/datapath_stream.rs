@@ -53,8 +53,10 @@ fn outputs(dp: &Datapath, spans: &[SpanInput]) -> Vec<(u64, u64, u32)> {
 #[test]
 fn a_thousand_long_spans_stream_at_one_pixel_per_clock() {
     for h in [HMethod::Exact, HMethod::Cheb2, HMethod::Cheb3] {
-        let mut cfg = DatapathConfig::default();
-        cfg.h = h;
+        let cfg = DatapathConfig {
+            h,
+            ..DatapathConfig::default()
+        };
         let dp = Datapath::new(cfg).unwrap();
         let l = dp.setup_latency();
         assert_eq!(l, 4 + dp.config().h.steps() as u32);

@@ -1,7 +1,9 @@
 //! One module per subcommand: its flags, their validation, and its run.
 
+pub mod config;
 pub mod paper;
 pub mod quantize;
+pub mod span;
 
 use std::io::Write;
 

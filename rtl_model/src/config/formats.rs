@@ -95,8 +95,8 @@ impl Formats {
     ///
     /// | register | format | range |
     /// |---|---|---|
-    /// | in, r, Q | s(F+2)fF | [-2, 2) |
-    /// | h, dt, t | u(F+1)fF | [0, 2) |
+    /// | in, r, h, Q | s(F+2)fF | [-2, 2) (h is signed: Horner's partial sums are negative) |
+    /// | dt, t | u(F+1)fF | [0, 2) |
     /// | coef | s(F+1)fF | [-1, 1) |
     /// | S, G, P | s(F+3)fF | [-4, 4) |
     /// | A | s(F+4)fF | [-8, 8) |
@@ -125,7 +125,7 @@ impl Formats {
         Ok(Formats {
             input: mk(RegId::In, true, 2, 0)?,
             r: mk(RegId::R, true, 2, 0)?,
-            h: mk(RegId::H, false, 1, 0)?,
+            h: mk(RegId::H, true, 2, 0)?,
             coef: mk(RegId::Coef, true, 1, 0)?,
             s: mk(RegId::S, true, 3, 0)?,
             g: mk(RegId::G, true, 3, 0)?,

@@ -41,7 +41,7 @@ pub struct DatapathConfig {
 pub enum ConfigError {
     #[error("max_len {0} is out of range: a span unit takes spans of 1 to {MAX_LEN_LIMIT} pixels")]
     MaxLen(u64),
-    #[error("--frac {0} is out of range: the shorthand takes 1 to 60 fraction bits")]
+    #[error("{0} fraction bits is out of range: the --frac shorthand takes 1 to 60")]
     Frac(i64),
     #[error("register {reg}: {source}")]
     Format { reg: String, source: FormatError },
@@ -130,8 +130,10 @@ mod tests {
 
     #[test]
     fn toml_round_trips_and_rejects_unknown_registers() {
-        let mut cfg = DatapathConfig::default();
-        cfg.h = HMethod::Poly(vec![0.7, -0.3, 0.1]);
+        let mut cfg = DatapathConfig {
+            h: HMethod::Poly(vec![0.7, -0.3, 0.1]),
+            ..DatapathConfig::default()
+        };
         cfg.apply_override("W=s26f24").unwrap();
         let text = cfg.to_toml_string();
         assert_eq!(DatapathConfig::from_toml_str(&text).unwrap(), cfg);
@@ -161,8 +163,10 @@ mod tests {
 
     #[test]
     fn max_len_is_checked() {
-        let mut cfg = DatapathConfig::default();
-        cfg.max_len = 0;
+        let cfg = DatapathConfig {
+            max_len: 0,
+            ..DatapathConfig::default()
+        };
         assert_eq!(cfg.validate(), Err(ConfigError::MaxLen(0)));
         assert_eq!(DatapathConfig::default().counter_bits(), 8);
     }

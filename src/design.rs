@@ -1,0 +1,104 @@
+//! The design-point flags every command shares, resolved once into a validated design point.
+
+use anyhow::{anyhow, Context};
+use rtl_model::config::{DatapathConfig, Formats, HMethod, IterMethod};
+use rtl_model::fixed_point::{OverflowMode, Rounding};
+use std::path::PathBuf;
+
+#[derive(clap::Args, Debug, Clone, Default)]
+pub struct DesignArgs {
+    /// Base design point from a TOML file (see `spanshade config`); other flags override it.
+    #[arg(long, value_name = "FILE.toml")]
+    pub config: Option<PathBuf>,
+    /// Every register gets F fraction bits, integer bits from its value range, and W, D, N get
+    /// guard bits for the maximum length.
+    #[arg(long, value_name = "F")]
+    pub frac: Option<u32>,
+    /// Extra fraction bits of W and N with --frac [default: ceil(log2(max_len - 1))].
+    #[arg(long, value_name = "BITS", requires = "frac")]
+    pub guard_w: Option<u32>,
+    /// Extra fraction bits of D with --frac [default: twice the W guard].
+    #[arg(long, value_name = "BITS", requires = "frac")]
+    pub guard_d: Option<u32>,
+    /// One register's format, REG=FMT (repeatable), e.g. --fmt W=s26f24.
+    #[arg(long = "fmt", value_name = "REG=FMT")]
+    pub fmt: Vec<String>,
+    /// h method: exact, cheb2, cheb3, or poly:c0,c1,... (ascending powers).
+    #[arg(long = "h", value_name = "METHOD")]
+    pub h: Option<HMethod>,
+    /// Iteration method: fdiff (N += W, W += D) or horner.
+    #[arg(long, value_name = "METHOD")]
+    pub iter: Option<IterMethod>,
+    /// Rounding at every quantization: trunc, nearest, even.
+    #[arg(long)]
+    pub rounding: Option<Rounding>,
+    /// Overflow handling: wrap or sat (always counted).
+    #[arg(long)]
+    pub overflow: Option<OverflowMode>,
+    /// Longest span the unit accepts (sizes the pixel counter and the --frac guard bits).
+    #[arg(long = "unit-max-len", value_name = "L")]
+    pub unit_max_len: Option<u32>,
+}
+
+impl DesignArgs {
+    /// The design point these flags describe, validated.
+    pub fn resolve(&self) -> anyhow::Result<DatapathConfig> {
+        let mut cfg = match &self.config {
+            Some(path) => load_config(path)?,
+            None => DatapathConfig::default(),
+        };
+        if let Some(l) = self.unit_max_len {
+            cfg.max_len = l;
+        }
+        if let Some(f) = self.frac {
+            cfg.formats = Formats::from_frac(f, self.guard_w, self.guard_d, cfg.max_len)
+                .map_err(|e| anyhow!("--frac {f}: {e}"))?;
+        }
+        if let Some(h) = &self.h {
+            cfg.h = h.clone();
+        }
+        if let Some(i) = self.iter {
+            cfg.iter = i;
+        }
+        if let Some(r) = self.rounding {
+            cfg.rounding = r;
+        }
+        if let Some(o) = self.overflow {
+            cfg.overflow = o;
+        }
+        for spec in &self.fmt {
+            cfg.apply_override(spec)
+                .map_err(|e| anyhow!("--fmt {spec}: {e}"))?;
+        }
+        cfg.validate().map_err(|e| anyhow!("design point: {e}"))?;
+        Ok(cfg)
+    }
+}
+
+pub fn load_config(path: &std::path::Path) -> anyhow::Result<DatapathConfig> {
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("--config {}: cannot read", path.display()))?;
+    DatapathConfig::from_toml_str(&text).map_err(|e| anyhow!("--config {}: {e}", path.display()))
+}
+
+/// `X,Y,Z` as three finite numbers, or an error naming `flag`.
+pub fn parse_vec3(flag: &str, text: &str) -> anyhow::Result<[f64; 3]> {
+    let parts: Vec<&str> = text.split(',').collect();
+    if parts.len() != 3 {
+        return Err(anyhow!(
+            "{flag} `{text}`: expected three comma-separated numbers X,Y,Z"
+        ));
+    }
+    let mut v = [0.0; 3];
+    for (k, p) in parts.iter().enumerate() {
+        let x: f64 = p
+            .trim()
+            .parse()
+            .map_err(|_| anyhow!("{flag} `{text}`: `{p}` is not a number"))?;
+        if !x.is_finite() {
+            return Err(anyhow!("{flag} `{text}`: `{p}` is not a finite number"));
+        }
+        v[k] = x;
+    }
+    Ok(v)
+}
