@@ -23,6 +23,8 @@ pub enum Command {
     Paper(commands::paper::PaperArgs),
     /// Run one span through the datapath and print every pixel beside slerp.
     Span(commands::span::SpanArgs),
+    /// Word-width exploration: sweep register formats against slerp (no flags: the embedded default).
+    Sweep(commands::sweep::SweepArgs),
     /// Print a design point (the default, or the one the flags describe) as TOML.
     Config(commands::config::ConfigArgs),
 }
@@ -45,5 +47,6 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Paper(a) => commands::paper::run(a),
         Command::Span(a) => commands::span::run(a),
         Command::Config(a) => commands::config::run(a),
+        Command::Sweep(a) => commands::sweep::run(a),
     }
 }

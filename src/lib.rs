@@ -3,6 +3,7 @@
 //! The cycle-level datapath and the fixed-point arithmetic live in the `rtl_model` crate; this
 //! crate holds the float references, the workloads, the sweep, the tracer and the CLI.
 
+pub mod atomic_file;
 pub mod cli;
 pub mod commands;
 pub mod design;
@@ -10,4 +11,7 @@ pub mod error;
 pub mod metrics;
 pub mod output;
 pub mod paper;
+pub mod progress;
 pub mod reference;
+pub mod sweep;
+pub mod workload;

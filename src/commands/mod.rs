@@ -4,6 +4,7 @@ pub mod config;
 pub mod paper;
 pub mod quantize;
 pub mod span;
+pub mod sweep;
 
 use std::io::Write;
 

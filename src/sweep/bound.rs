@@ -1,0 +1,204 @@
+//! An analytic worst-case bound on `err_vec` for a design point, for spans up to ψmax degrees
+//! and Lmax pixels.
+//!
+//! # Derivation
+//! Split the error of a pixel at the triangle inequality:
+//! `|N_fixed - slerp| <= |N_fixed - N_float| + |N_float - slerp|`, where `N_float` is the float
+//! algorithm (same h method and iteration, f64, from the same float inputs).
+//!
+//! **The float algorithm's own error** `|N_float - slerp|` depends only on ψ and t (both sides
+//! rotate together); it is taken as its maximum over ψ ∈ [0, ψmax], t ∈ [0, 1] on a 181 × 1001
+//! grid, plus 1% and 1e-9 for what the grid and f64 can miss ([`FloatEnvelope`]).
+//!
+//! **The quantization part** follows the datapath's order of operations (`rtl_model::datapath`)
+//! with a per-component bound `e_X` on |register X − its float value|. A quantization into X adds
+//! `ε_X` = X's LSB (`trunc`) or half of it (`nearest`, `even`), or nothing when X keeps every
+//! fraction bit of the exact value. With |Nl|, |Np| components ≤ 1, Σ|Nl_c| ≤ √3, |r| ≤ 1:
+//!
+//! * `e_in = ε_in`; `e_r = 2√3·e_in + 3·e_in² + ε_r`; `e_S = 2·e_in + ε_S`;
+//! * exact h: `e_h = |h'(r_lo)|·e_r + ε_h` with `h' = (2(1+r))^(-3/2)` at
+//!   `r_lo = cos ψmax − e_r` (h is convex and decreasing); a polynomial, step by step:
+//!   `e_acc' = |acc|·e_r + e_acc + e_acc·e_r + ε_coef + ε_h`, with `|acc|` bounded by the sum of
+//!   the coefficients' magnitudes taken so far and `ε_coef` half a `coef` LSB;
+//! * `e_G = Kmax·e_S + 2·4e_h + 4e_h·e_S + ε_G` (Kmax = max |2 − 4h| over the span angles);
+//!   `e_P = 2e_in + e_G + ε_P`; `e_Q = e_in + ε_Q`; `e_dt = ε_dt`;
+//! * for each length, δ = 1/(len − 1): `e_Gδ = Gmax·e_dt + e_G·δ + e_G·e_dt`,
+//!   `e_W0 = (e_Gδ + e_P)(δ + e_dt) + (Gmax·δ + Pmax)·e_dt + ε_W`,
+//!   `e_D = 2(e_Gδ(δ + e_dt) + Gmax·δ·e_dt) + ε_D`;
+//! * `fdiff`, pixel k = len − 1 (the worst): `N_k = Q + Σ_{j<k} W_j` and `W_j = W0 + j·D`, each
+//!   addition adding its own rounding, so
+//!   `e_N = e_Q + ε_N(Q) + k·e_W0 + k(k−1)/2·(e_D + ε_W(W+D)) + k·ε_N(N+W)` — the k and
+//!   k(k−1)/2 growth of SPEC §4;
+//! * `horner`: `e_t = k·e_dt + ε_t`, `e_A = Gmax·e_t + e_G(1 + e_t) + e_P + ε_A`,
+//!   `e_N = Amax·e_t + e_A(1 + e_t) + e_Q + ε_N`.
+//!
+//! The vector bound is `√3·max_len e_N` plus the float algorithm's error. It assumes no
+//! overflow: every register's value bound (its float range from the envelope plus its error) is
+//! checked against its format, and where one may not fit, the bound is +∞ (an overflow voids the
+//! linear analysis; the measured overflow count says what happened).
+
+use crate::paper::errors_up_to;
+use rtl_model::config::{DatapathConfig, HMethod, IterMethod};
+use rtl_model::fixed_point::{Format, Rounding};
+
+/// The float algorithm's ranges and error over span angles up to ψmax.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FloatEnvelope {
+    /// Bound on |N_float − slerp|.
+    pub err_vec: f64,
+    /// Bound on |N_float| (1 + the length error).
+    pub n_max: f64,
+    /// max |2 − 4h| over the span angles.
+    pub k_max: f64,
+    /// Bound on every component of G (≤ |G| = |2 − 4h|·|Nl + Np|).
+    pub g_max: f64,
+    /// max |Np − Nl| = 2 sin(ψmax / 2).
+    pub chord_max: f64,
+}
+
+impl FloatEnvelope {
+    pub fn new(h: &HMethod, max_angle_deg: f64) -> FloatEnvelope {
+        const MARGIN: f64 = 1.01;
+        let e = errors_up_to(h, max_angle_deg, 181, 1001);
+        let (mut k_max, mut g_max) = (0.0f64, 0.0f64);
+        for i in 0..=720 {
+            let psi = (max_angle_deg * i as f64 / 720.0).to_radians();
+            let k = (2.0 - 4.0 * h.eval_f64(psi.cos())).abs();
+            k_max = k_max.max(k);
+            g_max = g_max.max(k * 2.0 * (psi / 2.0).cos());
+        }
+        FloatEnvelope {
+            err_vec: e.vec * MARGIN + 1e-9,
+            n_max: 1.0 + e.len * MARGIN + 1e-9,
+            k_max: k_max * MARGIN,
+            g_max: g_max * MARGIN,
+            chord_max: 2.0 * (max_angle_deg.to_radians() / 2.0).sin(),
+        }
+    }
+}
+
+/// Frac of an f64 source: always rounds.
+const FROM_F64: i32 = i32::MAX;
+
+fn eps(dst: Format, src_frac: i32, rnd: Rounding) -> f64 {
+    if src_frac != FROM_F64 && dst.frac() >= src_frac {
+        return 0.0;
+    }
+    match rnd {
+        Rounding::Trunc => dst.lsb(),
+        Rounding::Nearest | Rounding::Even => dst.lsb() / 2.0,
+    }
+}
+
+/// Whether every value of magnitude up to `bound` fits (`nonneg`: the value is never negative).
+fn fits(f: Format, bound: f64, nonneg: bool) -> bool {
+    bound.is_finite() && bound <= f.max_value() && (f.is_signed() || nonneg)
+}
+
+/// The bound on `err_vec` (+∞ where a register may overflow).
+pub fn bound_err_vec(
+    cfg: &DatapathConfig,
+    env: &FloatEnvelope,
+    max_angle_deg: f64,
+    max_len: u32,
+) -> f64 {
+    let f = &cfg.formats;
+    let rnd = cfg.rounding;
+    let mut ok = true;
+    let e_in = eps(f.input, FROM_F64, Rounding::Even);
+    ok &= fits(f.input, 1.0 + e_in, false);
+    let e_r = 2.0 * 3f64.sqrt() * e_in + 3.0 * e_in * e_in + eps(f.r, 2 * f.input.frac(), rnd);
+    ok &= fits(f.r, 1.0 + e_r, false);
+    let e_s = 2.0 * e_in + eps(f.s, f.input.frac(), rnd);
+    ok &= fits(f.s, 2.0 + e_s, false);
+
+    let e_h = match cfg.h.coefficients() {
+        None => {
+            let r_lo = max_angle_deg.to_radians().cos() - e_r;
+            if r_lo <= -1.0 {
+                return f64::INFINITY;
+            }
+            let slope = (2.0 * (1.0 + r_lo)).powf(-1.5);
+            let e = slope * e_r + eps(f.h, FROM_F64, rnd) + 1e-15;
+            ok &= fits(f.h, (2.0 * (1.0 + r_lo)).powf(-0.5) + e, true);
+            e
+        }
+        Some(c) => {
+            let e_c = eps(f.coef, FROM_F64, Rounding::Even);
+            ok &= c.iter().all(|&x| fits(f.coef, x.abs() + e_c, false));
+            let n = c.len() - 1;
+            let (mut acc, mut e_acc, mut fr_acc) = (c[n].abs(), e_c, f.coef.frac());
+            for j in 0..n {
+                let src = (fr_acc + f.r.frac()).max(f.coef.frac());
+                let e = acc * e_r + e_acc + e_acc * e_r + e_c + eps(f.h, src, rnd);
+                acc += c[n - 1 - j].abs();
+                ok &= fits(f.h, acc + e, false);
+                e_acc = e;
+                fr_acc = f.h.frac();
+            }
+            e_acc
+        }
+    };
+
+    let e_k = 4.0 * e_h;
+    let src_g = (f.h.frac() - 2).max(0) + f.s.frac();
+    let e_g = env.k_max * e_s + 2.0 * e_k + e_k * e_s + eps(f.g, src_g, rnd);
+    ok &= fits(f.g, env.g_max + e_g, false);
+    let p_max = env.chord_max + env.g_max;
+    let e_p = 2.0 * e_in + e_g + eps(f.p, f.input.frac().max(f.g.frac()), rnd);
+    ok &= fits(f.p, p_max + e_p, false);
+    let e_q = e_in + eps(f.q, f.input.frac(), rnd);
+    ok &= fits(f.q, 1.0 + e_q, false);
+    let e_dt = eps(f.dt, FROM_F64, rnd);
+    if max_len >= 2 {
+        ok &= fits(f.dt, 1.0 + e_dt, true);
+    }
+
+    let mut worst = e_q + eps(f.n, f.q.frac(), rnd); // a span of one pixel
+    for len in 2..=max_len.max(2) {
+        let delta = 1.0 / (len - 1) as f64;
+        let k = (len - 1) as f64;
+        let e_gd = env.g_max * e_dt + e_g * delta + e_g * e_dt;
+        let src_w = (f.g.frac() + f.dt.frac()).max(f.p.frac()) + f.dt.frac();
+        let e_w0 = (e_gd + e_p) * (delta + e_dt)
+            + (env.g_max * delta + p_max) * e_dt
+            + eps(f.w, src_w, rnd);
+        let src_d = f.g.frac() + 2 * f.dt.frac() - 1;
+        let e_d = 2.0 * (e_gd * (delta + e_dt) + env.g_max * delta * e_dt) + eps(f.d, src_d, rnd);
+        let e_n = match cfg.iter {
+            IterMethod::Fdiff => {
+                let e_wd = eps(f.w, f.w.frac().max(f.d.frac()), rnd);
+                let e_nw = eps(f.n, f.n.frac().max(f.w.frac()), rnd);
+                let e_n = e_q
+                    + eps(f.n, f.q.frac(), rnd)
+                    + k * e_w0
+                    + k * (k - 1.0) / 2.0 * (e_d + e_wd)
+                    + k * e_nw;
+                let w_max = (env.chord_max + env.g_max) * delta + e_w0 + k * (e_d + e_wd);
+                ok &= fits(f.w, w_max, false);
+                ok &= fits(f.d, 2.0 * env.g_max * delta * delta + e_d, false);
+                e_n
+            }
+            IterMethod::Horner => {
+                let e_t = k * e_dt + eps(f.t, f.dt.frac(), rnd);
+                ok &= fits(f.t, 1.0 + e_t, true);
+                let e_a = env.g_max * e_t
+                    + e_g * (1.0 + e_t)
+                    + e_p
+                    + eps(f.a, (f.g.frac() + f.t.frac()).max(f.p.frac()), rnd);
+                let a_max = env.g_max + p_max;
+                ok &= fits(f.a, a_max + e_a, false);
+                a_max * e_t
+                    + e_a * (1.0 + e_t)
+                    + e_q
+                    + eps(f.n, (f.a.frac() + f.t.frac()).max(f.q.frac()), rnd)
+            }
+        };
+        ok &= fits(f.n, env.n_max + e_n, false);
+        worst = worst.max(e_n);
+    }
+    if !ok {
+        return f64::INFINITY;
+    }
+    3f64.sqrt() * worst + env.err_vec
+}

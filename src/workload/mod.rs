@@ -1,0 +1,111 @@
+//! Workloads: the spans a sweep runs, seeded and deterministic.
+//!
+//! A workload is an interface ([`Workload`]): the synthetic ones here draw span angles and
+//! lengths; spans from rasterized meshes can implement the same trait.
+
+pub mod args;
+mod grid;
+mod random;
+
+pub use grid::GridWorkload;
+pub use random::RandomWorkload;
+
+use crate::reference::vec3::{add, cross, dot, normalize, scale};
+use crate::reference::{slerp, V3};
+use rand::Rng;
+
+/// One span in floats: unit end normals and a length.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpanF64 {
+    pub nl: V3,
+    pub np: V3,
+    pub len: u32,
+}
+
+pub trait Workload: Sync {
+    /// One line saying what the spans are.
+    fn describe(&self) -> String;
+    /// The largest span angle, degrees (the analytic bound needs it).
+    fn max_angle_deg(&self) -> f64;
+    /// The longest span.
+    fn max_len(&self) -> u32;
+    fn spans(&self) -> Vec<SpanF64>;
+}
+
+/// Which synthetic workload (`--workload`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum WorkloadKind {
+    Random,
+    Grid,
+}
+
+/// A uniformly random unit vector (z uniform in [-1, 1], azimuth uniform).
+pub fn random_unit(rng: &mut impl Rng) -> V3 {
+    let z: f64 = rng.gen_range(-1.0..=1.0);
+    let phi: f64 = rng.gen_range(0.0..std::f64::consts::TAU);
+    let rxy = (1.0 - z * z).max(0.0).sqrt();
+    [rxy * phi.cos(), rxy * phi.sin(), z]
+}
+
+/// A random pair of unit vectors `psi_deg` apart: Nl uniform, Np rotated from it toward a
+/// random perpendicular direction.
+pub fn random_pair(rng: &mut impl Rng, psi_deg: f64) -> (V3, V3) {
+    let a = random_unit(rng);
+    let b = loop {
+        let u = random_unit(rng);
+        let perp = cross(a, u);
+        if dot(perp, perp) > 1e-6 {
+            break normalize(perp);
+        }
+    };
+    let psi = psi_deg.to_radians();
+    let np = normalize(add(scale(a, psi.cos()), scale(b, psi.sin())));
+    (a, np)
+}
+
+/// A workload's spans with the float reference (slerp of the float inputs) of every pixel,
+/// computed once and shared by every design point.
+pub struct Prepared {
+    pub spans: Vec<SpanF64>,
+    /// Index of each span's first pixel in `refs`.
+    pub offsets: Vec<usize>,
+    pub refs: Vec<V3>,
+    pub max_angle_deg: f64,
+    pub max_len: u32,
+    pub description: String,
+}
+
+impl Prepared {
+    pub fn new(w: &dyn Workload) -> Prepared {
+        let spans = w.spans();
+        let mut offsets = Vec::with_capacity(spans.len());
+        let mut refs = Vec::new();
+        for s in &spans {
+            offsets.push(refs.len());
+            for i in 0..s.len {
+                refs.push(slerp(s.nl, s.np, t_of(i, s.len)));
+            }
+        }
+        Prepared {
+            spans,
+            offsets,
+            refs,
+            max_angle_deg: w.max_angle_deg(),
+            max_len: w.max_len(),
+            description: w.describe(),
+        }
+    }
+
+    pub fn pixels(&self) -> usize {
+        self.refs.len()
+    }
+}
+
+/// t of pixel i of a span of `len` pixels (0 for a single pixel).
+pub fn t_of(i: u32, len: u32) -> f64 {
+    if len > 1 {
+        i as f64 / (len - 1) as f64
+    } else {
+        0.0
+    }
+}

@@ -1,0 +1,235 @@
+//! `spanshade sweep` as a user runs it: snapshot, determinism, convergence, stopping, errors.
+
+mod common;
+use common::*;
+use std::path::Path;
+
+const SMALL: &[&str] = &[
+    "sweep",
+    "--spans",
+    "60",
+    "--max-len",
+    "64",
+    "--frac",
+    "10..=12",
+    "--h",
+    "exact,cheb3",
+    "--iter",
+    "fdiff,horner",
+    "--target-lsb8",
+    "4",
+    "--format",
+    "csv",
+    "-q",
+];
+
+fn csv_records(text: &str) -> (csv::StringRecord, Vec<csv::StringRecord>) {
+    let mut r = csv::Reader::from_reader(text.as_bytes());
+    let h = r.headers().unwrap().clone();
+    (h, r.records().map(|x| x.unwrap()).collect())
+}
+
+fn col(h: &csv::StringRecord, name: &str) -> usize {
+    h.iter()
+        .position(|c| c == name)
+        .unwrap_or_else(|| panic!("no column {name}"))
+}
+
+/// A small sweep's CSV, pinned. Regenerate with `UPDATE_SNAPSHOTS=1 cargo test` after an
+/// intended change of the model or the metrics (and say so in the commit).
+#[test]
+fn small_sweep_csv_matches_its_snapshot() {
+    let o = spanshade(SMALL);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let got = stdout(&o);
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/snapshots/sweep_small.csv");
+    if std::env::var_os("UPDATE_SNAPSHOTS").is_some() {
+        std::fs::write(&path, &got).unwrap();
+    }
+    let want =
+        std::fs::read_to_string(&path).expect("snapshot exists (UPDATE_SNAPSHOTS=1 to create)");
+    assert_eq!(got, want);
+}
+
+#[test]
+fn output_is_byte_identical_across_runs_and_thread_counts() {
+    let run = |jobs: &str| {
+        let mut a: Vec<&str> = SMALL.to_vec();
+        a.extend(["-j", jobs]);
+        let o = spanshade(&a);
+        assert!(o.status.success());
+        o.stdout
+    };
+    let one = run("1");
+    assert_eq!(one, run("2"));
+    assert_eq!(one, run("3"));
+    assert_eq!(one, spanshade(SMALL).stdout);
+}
+
+#[test]
+fn csv_and_json_carry_the_documented_fields() {
+    let (h, rows) = csv_records(&stdout(&spanshade(SMALL)));
+    for c in [
+        "config",
+        "fmt_N",
+        "fmt_W",
+        "fmt_D",
+        "fmt_G",
+        "fmt_P",
+        "fmt_Q",
+        "h",
+        "iter",
+        "rounding",
+        "overflow",
+        "cost_bits",
+        "max_err_vec",
+        "mean_err_vec",
+        "rms_err_vec",
+        "p999_err_vec",
+        "max_err_ang_deg",
+        "max_err_len",
+        "max_err_lsb8",
+        "overflows",
+        "floor_max_err_vec",
+        "bound_err_vec",
+        "pixels",
+        "pareto",
+        "meets_target",
+    ] {
+        col(&h, c);
+    }
+    assert_eq!(rows.len(), 12);
+    let mut a: Vec<&str> = SMALL.to_vec();
+    a.pop();
+    a.pop();
+    a.pop();
+    a.extend(["--format", "json", "-q"]);
+    let json: serde_json::Value = serde_json::from_slice(&spanshade(&a).stdout).unwrap();
+    let arr = json.as_array().unwrap();
+    assert_eq!(arr.len(), 12);
+    for name in h.iter() {
+        assert!(arr[0].get(name).is_some(), "json lacks {name}");
+    }
+}
+
+#[test]
+fn many_fraction_bits_reach_the_floor_and_the_bound_holds() {
+    let o = spanshade(&[
+        "sweep",
+        "--spans",
+        "200",
+        "--frac",
+        "26..=32",
+        "--h",
+        "exact,cheb2",
+        "--format",
+        "csv",
+        "-q",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (h, rows) = csv_records(&stdout(&o));
+    let f = |r: &csv::StringRecord, c: &str| -> f64 { r[col(&h, c)].parse().unwrap() };
+    for r in &rows {
+        let frac: u32 = r[col(&h, "label")].split_whitespace().next().unwrap()[5..]
+            .parse()
+            .unwrap();
+        if frac >= 28 {
+            assert!(
+                (f(r, "max_err_vec") - f(r, "floor_max_err_vec")).abs() < 1e-6,
+                "{r:?}"
+            );
+        }
+        assert!(f(r, "bound_err_vec") >= f(r, "max_err_vec"), "{r:?}");
+    }
+}
+
+#[test]
+fn error_falls_with_bits_in_the_default_sweep() {
+    let o = spanshade(&["sweep", "--format", "csv", "-q"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (h, rows) = csv_records(&stdout(&o));
+    let exact: Vec<f64> = rows
+        .iter()
+        .filter(|r| &r[col(&h, "h")] == "exact")
+        .map(|r| r[col(&h, "max_err_vec")].parse().unwrap())
+        .collect();
+    assert!(exact.len() > 10);
+    assert!(exact[0] > 100.0 * exact[exact.len() - 1]);
+    let floor: f64 = rows.iter().find(|r| &r[col(&h, "h")] == "exact").unwrap()
+        [col(&h, "floor_max_err_vec")]
+    .parse()
+    .unwrap();
+    assert!(exact[exact.len() - 1] < 1.01 * floor);
+    assert!(rows.iter().any(|r| &r[col(&h, "meets_target")] == "yes"));
+}
+
+#[test]
+fn a_stopped_sweep_leaves_a_valid_output_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("sweep.csv");
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_spanshade"))
+        .args([
+            "sweep",
+            "--spans",
+            "3000",
+            "--frac",
+            "8..=40",
+            "--h",
+            "exact,cheb2,cheb3",
+            "--iter",
+            "fdiff,horner",
+            "--format",
+            "csv",
+            "-q",
+            "-j",
+            "1",
+            "--output",
+        ])
+        .arg(&out)
+        .spawn()
+        .unwrap();
+    let start = std::time::Instant::now();
+    while !out.exists() && start.elapsed() < std::time::Duration::from_secs(60) {
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    std::thread::sleep(std::time::Duration::from_millis(100));
+    let finished_early = child.try_wait().unwrap().is_some();
+    child.kill().ok();
+    child.wait().unwrap();
+    assert!(
+        !finished_early,
+        "the sweep ended before it could be stopped; make it longer"
+    );
+    let text = std::fs::read_to_string(&out).expect("a partial file was written");
+    let (h, rows) = csv_records(&text);
+    assert_eq!(h.get(0), Some("config"));
+    assert!(!rows.is_empty() && rows.len() < 198, "{} rows", rows.len());
+    for r in &rows {
+        assert_eq!(r.len(), h.len());
+    }
+    // no temporary file left half-written under the final name's siblings matters less; the
+    // final name holds a whole file
+    assert!(text.ends_with('\n'));
+}
+
+#[test]
+fn bad_sweep_flags_are_named_and_exit_2() {
+    for (args, needle) in [
+        (vec!["--frac", "5..=3"], "--frac"),
+        (vec!["--frac", "3..3"], "--frac"),
+        (vec!["--vary", "Z.frac=1..=3"], "`Z`"),
+        (vec!["--max-angle", "180"], "--max-angle"),
+        (vec!["--max-angle", "0"], "--max-angle"),
+        (vec!["--max-angle", "-5"], "--max-angle"),
+        (vec!["--max-len", "1"], "--max-len"),
+        (vec!["--target-lsb8", "0"], "--target-lsb8"),
+        (vec!["--target-ang-deg", "-1"], "--target-ang-deg"),
+        (vec!["--output", "/nonexistent-dir/x.csv"], "--output"),
+        (vec!["--plot", "x.gif"], "--plot"),
+        (vec!["--h", "cheb7"], "--h"),
+    ] {
+        let mut a = vec!["sweep"];
+        a.extend(args);
+        assert_fails_naming(&a, 2, needle);
+    }
+}
