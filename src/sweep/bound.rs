@@ -165,6 +165,9 @@ pub fn bound_err_vec(
             + eps(f.w, src_w, rnd);
         let src_d = f.g.frac() + 2 * f.dt.frac() - 1;
         let e_d = 2.0 * (e_gd * (delta + e_dt) + env.g_max * delta * e_dt) + eps(f.d, src_d, rnd);
+        // W0 and D are computed under either iteration method, so either may overflow.
+        ok &= fits(f.w, (env.chord_max + env.g_max) * delta + e_w0, false);
+        ok &= fits(f.d, 2.0 * env.g_max * delta * delta + e_d, false);
         let e_n = match cfg.iter {
             IterMethod::Fdiff => {
                 let e_wd = eps(f.w, f.w.frac().max(f.d.frac()), rnd);
@@ -176,7 +179,6 @@ pub fn bound_err_vec(
                     + k * e_nw;
                 let w_max = (env.chord_max + env.g_max) * delta + e_w0 + k * (e_d + e_wd);
                 ok &= fits(f.w, w_max, false);
-                ok &= fits(f.d, 2.0 * env.g_max * delta * delta + e_d, false);
                 e_n
             }
             IterMethod::Horner => {
