@@ -25,6 +25,8 @@ pub enum Command {
     Span(commands::span::SpanArgs),
     /// Word-width exploration: sweep register formats against slerp (no flags: the embedded default).
     Sweep(commands::sweep::SweepArgs),
+    /// Write a VCD trace of the cycle driver (and a GTKWave savefile beside it).
+    Trace(commands::trace::TraceArgs),
     /// Print a design point (the default, or the one the flags describe) as TOML.
     Config(commands::config::ConfigArgs),
 }
@@ -48,5 +50,6 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Span(a) => commands::span::run(a),
         Command::Config(a) => commands::config::run(a),
         Command::Sweep(a) => commands::sweep::run(a),
+        Command::Trace(a) => commands::trace::run(a),
     }
 }

@@ -14,4 +14,5 @@ pub mod paper;
 pub mod progress;
 pub mod reference;
 pub mod sweep;
+pub mod trace;
 pub mod workload;

@@ -5,6 +5,7 @@ pub mod paper;
 pub mod quantize;
 pub mod span;
 pub mod sweep;
+pub mod trace;
 
 use std::io::Write;
 

@@ -1,0 +1,100 @@
+//! `spanshade trace --out traces/NAME.vcd`: a VCD trace of the cycle driver, with a GTKWave
+//! savefile beside it.
+
+use super::span::span_spec;
+use crate::design::DesignArgs;
+use crate::trace::write_trace;
+use crate::workload::args::WorkloadArgs;
+use crate::workload::{SpanF64, WorkloadKind};
+use anyhow::{anyhow, bail};
+use rtl_model::Datapath;
+use std::path::PathBuf;
+
+#[derive(clap::Args, Debug)]
+pub struct TraceArgs {
+    /// The VCD file to write; NAME.gtkw is written beside it.
+    #[arg(long, value_name = "FILE.vcd")]
+    pub out: PathBuf,
+    #[command(flatten)]
+    pub design: DesignArgs,
+    /// One span: left end normal X,Y,Z (with --np and --len).
+    #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true, requires_all = ["np", "len"])]
+    pub nl: Option<String>,
+    /// One span: right end normal X,Y,Z.
+    #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true, requires_all = ["nl", "len"])]
+    pub np: Option<String>,
+    /// One span: its length.
+    #[arg(long, requires_all = ["nl", "np"])]
+    pub len: Option<u64>,
+    /// Without --nl/--np/--len: a seeded workload streamed back to back.
+    #[arg(long, value_enum, default_value = "random")]
+    pub workload: WorkloadKind,
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Number of spans of the workload.
+    #[arg(long, default_value_t = 8)]
+    pub spans: usize,
+    /// Largest span angle of the workload, degrees.
+    #[arg(long, default_value_t = 30.0, allow_negative_numbers = true)]
+    pub max_angle: f64,
+    /// Longest span of the workload.
+    #[arg(long, default_value_t = 16)]
+    pub max_len: u32,
+    /// Stop after this many clock edges.
+    #[arg(long, default_value_t = 100_000)]
+    pub max_cycles: u64,
+}
+
+pub fn run(a: TraceArgs) -> anyhow::Result<()> {
+    if a.out.extension().and_then(|e| e.to_str()) != Some("vcd") {
+        bail!("--out {}: the trace file must end in .vcd", a.out.display());
+    }
+    if a.max_cycles == 0 {
+        bail!("--max-cycles 0: at least one clock edge");
+    }
+    let cfg = a.design.resolve()?;
+    let spans: Vec<SpanF64> = match (&a.nl, &a.np, a.len) {
+        (Some(nl), Some(np), Some(len)) => {
+            let s = span_spec(nl, np, len, &cfg.h)?;
+            vec![SpanF64 {
+                nl: s.nl,
+                np: s.np,
+                len: len as u32,
+            }]
+        }
+        _ => {
+            let w = WorkloadArgs {
+                workload: a.workload,
+                seed: a.seed,
+                spans: a.spans,
+                max_angle: a.max_angle,
+                max_len: a.max_len,
+            };
+            w.build()?.spans()
+        }
+    };
+    let dp = Datapath::new(cfg).map_err(|e| anyhow!("design point: {e}"))?;
+    if let Some(s) = spans.iter().find(|s| s.len > dp.config().max_len) {
+        bail!(
+            "--max-len/--len {}: longer than the unit's max length {} (--unit-max-len)",
+            s.len,
+            dp.config().max_len
+        );
+    }
+    let sum = write_trace(&dp, &spans, a.max_cycles, &a.out)?;
+    eprintln!(
+        "{}: {} cycles, {} pixels, {} of {} spans done{}; savefile {}",
+        a.out.display(),
+        sum.cycles,
+        sum.pixels,
+        sum.spans_done,
+        spans.len(),
+        if sum.truncated {
+            " (stopped by --max-cycles)"
+        } else {
+            ""
+        },
+        a.out.with_extension("gtkw").display()
+    );
+    Ok(())
+}

@@ -1,0 +1,170 @@
+//! The GTKWave savefile written beside each trace, so that `gtkwave NAME.gtkw` opens it ready
+//! to read: signals grouped by stage, fixed-point registers as signed decimals with the binary
+//! point applied, N and the slerp reference as analog step curves with some height, the whole
+//! trace zoomed to fit.
+
+use super::signals::{len_bits, register_signals, RegSignal, AXES};
+use super::vcd_observer::CLOCK_PERIOD_NS;
+use rtl_model::Datapath;
+use std::fmt::Write;
+
+// Trace flag bits of GTKWave's savefile (`@` lines), from its TraceEntFlagBits.
+const RJUSTIFY: u64 = 0x20;
+const BIN: u64 = 0x8;
+const DEC: u64 = 0x4;
+const BLANK: u64 = 0x200;
+const SIGNED: u64 = 0x400;
+const ANALOG_STEP: u64 = 0x8000;
+const ANALOG_BLANK_STRETCH: u64 = 0x20000;
+const REAL: u64 = 0x40000;
+const GRP_BEGIN: u64 = 0x80_0000;
+const GRP_END: u64 = 0x100_0000;
+const FPDECSHIFT: u64 = 0x4000_0000;
+
+/// Rows of extra height under each analog trace.
+const ANALOG_ROWS: usize = 5;
+/// Pixels of the wave area GTKWave gets with `[size] 1600 1000` and 320 for names.
+const WAVE_PIXELS: f64 = 1240.0;
+
+struct Save {
+    text: String,
+}
+
+impl Save {
+    fn line(&mut self, s: &str) {
+        self.text.push_str(s);
+        self.text.push('\n');
+    }
+    fn flags(&mut self, f: u64) {
+        let _ = writeln!(self.text, "@{f:x}");
+    }
+    fn group(&mut self, name: &str, body: impl FnOnce(&mut Save)) {
+        self.flags(GRP_BEGIN | BLANK);
+        self.line(&format!("-{name}"));
+        body(self);
+        self.flags(GRP_END | BLANK);
+        self.line(&format!("-{name}"));
+    }
+    /// A fixed-point register: signed (or unsigned) decimal with `frac` bits shifted out.
+    fn fixed(&mut self, name: &str, signed: bool, frac: i32, extra: u64) {
+        let sign = if signed { SIGNED } else { DEC };
+        if frac > 0 {
+            self.flags(FPDECSHIFT | sign | RJUSTIFY | extra);
+            self.line(&format!("[fpshift_count] {frac}"));
+        } else {
+            self.flags(sign | RJUSTIFY | extra);
+        }
+        self.line(name);
+    }
+    fn analog_height(&mut self) {
+        self.flags(ANALOG_BLANK_STRETCH | BLANK);
+        for _ in 0..ANALOG_ROWS {
+            self.line("-");
+        }
+    }
+}
+
+/// How GTKWave names a VCD vector's range: as declared (`N_x[1:-22]`), except that a range
+/// whose MSB index is 0 or below is renamed `[W-1:0]` (seen with GTKWave 3.3.118: `[0:-14]`
+/// loads as `[14:0]`). The binary point then comes from the savefile's fpshift alone.
+pub fn gtkwave_range(sig: &RegSignal) -> String {
+    let (msb, lsb) = sig.range();
+    if msb <= 0 {
+        format!("[{}:0]", sig.format.width() - 1)
+    } else {
+        format!("[{msb}:{lsb}]")
+    }
+}
+
+/// The savefile for `vcd_name` (a path relative to the savefile's folder), for a run of
+/// `cycles` clock edges.
+pub fn savefile(dp: &Datapath, vcd_name: &str, gtkw_name: &str, cycles: u64) -> String {
+    let mut s = Save {
+        text: String::new(),
+    };
+    s.line("[*] spanshade trace view (written by `spanshade trace`; open with gtkwave NAME.gtkw)");
+    s.line(&format!("[dumpfile] \"{vcd_name}\""));
+    s.line(&format!("[savefile] \"{gtkw_name}\""));
+    s.line("[timestart] 0");
+    s.line("[size] 1600 1000");
+    s.line("[pos] -1 -1");
+    // GTKWave's zoom z shows 2^-z time units per pixel: fit the whole run into the wave area.
+    let end = ((cycles + 1) * CLOCK_PERIOD_NS) as f64;
+    let zoom = -(end / WAVE_PIXELS).log2().ceil();
+    let mut markers = format!("*{zoom:.6} -1");
+    for _ in 0..26 {
+        markers.push_str(" -1");
+    }
+    s.line(&markers);
+    s.line("[treeopen] spanshade.");
+    s.line("[signals_width] 320");
+    s.line("[sst_expanded] 1");
+    s.line("[sst_vpaned_height] 300");
+    let signals = register_signals(dp);
+    let path = |scope: &str, name: &str| format!("spanshade.{scope}.{name}");
+    let vector =
+        |sig: &RegSignal| format!("spanshade.{}.{}{}", sig.scope, sig.name, gtkwave_range(sig));
+    s.group("control", |s| {
+        s.flags(BIN | RJUSTIFY);
+        for n in [
+            "clk",
+            "rst",
+            "in_valid",
+            "in_ready",
+            "out_valid",
+            "busy",
+            "shadow_full",
+        ] {
+            s.line(&path("control", n));
+        }
+        s.flags(DEC | RJUSTIFY);
+        let cb = dp.config().counter_bits();
+        let lb = len_bits(dp);
+        for (n, w) in [("setup_step", 4), ("span", 32), ("len", lb), ("pixel", cb)] {
+            s.line(&format!("{}[{}:0]", path("control", n), w - 1));
+        }
+    });
+    for (group, scope, pick) in [
+        ("setup r h dt S", "setup", ""),
+        ("coefficients G P Q", "coefficients", ""),
+        ("difference engine W D", "iteration", "WD"),
+    ] {
+        s.group(group, |s| {
+            for sig in signals.iter().filter(|x| x.scope == scope) {
+                if !pick.is_empty() && !pick.contains(&sig.name[..1]) {
+                    continue;
+                }
+                s.fixed(&vector(sig), sig.format.is_signed(), sig.format.frac(), 0);
+            }
+        });
+    }
+    s.group("output N (analog) against slerp", |s| {
+        for (c, axis) in AXES.iter().enumerate() {
+            let sig = signals
+                .iter()
+                .find(|x| x.name == format!("N_{axis}"))
+                .expect("N is traced");
+            s.fixed(
+                &vector(sig),
+                sig.format.is_signed(),
+                sig.format.frac(),
+                ANALOG_STEP,
+            );
+            s.analog_height();
+            s.flags(REAL | ANALOG_STEP | RJUSTIFY);
+            s.line(&path("reference", &format!("ref_{}", AXES[c])));
+            s.analog_height();
+        }
+    });
+    s.group("error against slerp", |s| {
+        s.flags(REAL | RJUSTIFY);
+        s.line(&path("reference", "err_vec"));
+        s.line(&path("reference", "err_ang_deg"));
+        s.flags(REAL | ANALOG_STEP | RJUSTIFY);
+        s.line(&path("reference", "err_vec"));
+        s.analog_height();
+    });
+    s.line("[pattern_trace] 1");
+    s.line("[pattern_trace] 0");
+    s.text
+}
