@@ -23,8 +23,12 @@ const FPDECSHIFT: u64 = 0x4000_0000;
 
 /// Rows of extra height under each analog trace.
 const ANALOG_ROWS: usize = 5;
-/// Pixels of the wave area GTKWave gets with `[size] 1600 1000` and 320 for names.
-const WAVE_PIXELS: f64 = 1240.0;
+/// Pixels of the wave area GTKWave 3.3.118 gets with `[size] 1600 1000` and 320 for names
+/// (`gtkwave::getWaveWidth`).
+const WAVE_PIXELS: f64 = 980.0;
+/// GTKWave's zoom z shows 2^-z / ZOOM_UNITS time units per pixel (measured: its Zoom_Full
+/// gives z = -6.3606 for 400 ns in 980 pixels, and -7.7089 for 1020 ns).
+const ZOOM_UNITS: f64 = 201.0;
 
 struct Save {
     text: String,
@@ -88,9 +92,9 @@ pub fn savefile(dp: &Datapath, vcd_name: &str, gtkw_name: &str, cycles: u64) -> 
     s.line("[timestart] 0");
     s.line("[size] 1600 1000");
     s.line("[pos] -1 -1");
-    // GTKWave's zoom z shows 2^-z time units per pixel: fit the whole run into the wave area.
-    let end = ((cycles + 1) * CLOCK_PERIOD_NS) as f64;
-    let zoom = -(end / WAVE_PIXELS).log2().ceil();
+    // Fit the whole run into the wave area, with a little room at the right.
+    let end = ((cycles + 1) * CLOCK_PERIOD_NS) as f64 * 1.02;
+    let zoom = -(end * ZOOM_UNITS / WAVE_PIXELS).log2();
     let mut markers = format!("*{zoom:.6} -1");
     for _ in 0..26 {
         markers.push_str(" -1");

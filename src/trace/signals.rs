@@ -88,16 +88,16 @@ pub fn register_signals(dp: &Datapath) -> Vec<RegSignal> {
     add("setup", "r".into(), Source::R);
     add("setup", "h".into(), Source::H);
     add("setup", "dt".into(), Source::Dt);
-    for c in 0..3 {
-        add("setup", format!("S_{}", AXES[c]), Source::S(c));
+    for (c, axis) in AXES.iter().enumerate() {
+        add("setup", format!("S_{axis}"), Source::S(c));
     }
     for (p, f) in [
         ("G", Source::G as fn(usize) -> Source),
         ("P", Source::P),
         ("Q", Source::Q),
     ] {
-        for c in 0..3 {
-            add("coefficients", format!("{p}_{}", AXES[c]), f(c));
+        for (c, axis) in AXES.iter().enumerate() {
+            add("coefficients", format!("{p}_{axis}"), f(c));
         }
     }
     for (p, f) in [
@@ -105,8 +105,8 @@ pub fn register_signals(dp: &Datapath) -> Vec<RegSignal> {
         ("D", Source::D),
         ("N", Source::N),
     ] {
-        for c in 0..3 {
-            add("iteration", format!("{p}_{}", AXES[c]), f(c));
+        for (c, axis) in AXES.iter().enumerate() {
+            add("iteration", format!("{p}_{axis}"), f(c));
         }
     }
     v

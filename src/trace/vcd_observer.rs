@@ -213,8 +213,8 @@ impl<'a, W: Write> VcdObserver<'a, W> {
                 let reference: V3 = slerp(span.nl, span.np, t_of(r.iter.i, span.len));
                 let n: V3 = r.iter.n.map(|x| x as f64 * self.n_lsb);
                 let e = PixelError::of(n, reference);
-                for c in 0..3 {
-                    put_real(out, &mut self.refs[c], reference[c])?;
+                for (slot, value) in self.refs.iter_mut().zip(reference) {
+                    put_real(out, slot, value)?;
                 }
                 put_real(out, &mut self.err_vec, e.vec)?;
                 put_real(out, &mut self.err_ang, e.ang_deg)?;

@@ -1,7 +1,7 @@
 //! The cycle driver: a pure next-state function, committed on each clock edge, and observers
 //! that see the registers after every edge (tracing is one; the design never knows).
 
-use super::{Datapath, Regs, SetupRegs, SpanInput, SpanOverflow};
+use super::{Datapath, Regs, SpanInput, SpanOverflow};
 
 /// The unit's inputs during one cycle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -53,7 +53,7 @@ pub fn next_state(dp: &Datapath, cur: &Regs, inp: &Inputs) -> (Regs, Outputs) {
     let l = dp.setup_latency() as u8;
     if cur.step == 0 {
         if accepted {
-            next.setup = SetupRegs::accept(&inp.span, cur.next_span);
+            next.setup.latch(&inp.span, cur.next_span);
             next.next_span = cur.next_span + 1;
             next.step = 1;
         }

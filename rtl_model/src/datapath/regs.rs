@@ -26,19 +26,24 @@ pub struct SetupRegs {
 }
 
 impl SetupRegs {
-    /// The input latch (cycle 0 of a span).
+    /// The input latch (cycle 0 of a span), into registers that were reset.
     pub fn accept(input: &SpanInput, span: u64) -> SetupRegs {
-        let mut s = SetupRegs {
-            span,
-            nl: input.nl,
-            np: input.np,
-            len: input.len,
-            ..SetupRegs::default()
-        };
-        for _ in 0..input.in_overflows {
-            s.ovf.record(crate::config::RegId::In, 0);
-        }
+        let mut s = SetupRegs::default();
+        s.latch(input, span);
         s
+    }
+
+    /// The input latch: Nl, Np and len are written; every other register keeps its value until
+    /// its setup step writes it (each is written before it is read, so nothing stale is used).
+    pub fn latch(&mut self, input: &SpanInput, span: u64) {
+        self.span = span;
+        self.nl = input.nl;
+        self.np = input.np;
+        self.len = input.len;
+        self.ovf = SpanOverflow::default();
+        for _ in 0..input.in_overflows {
+            self.ovf.record(crate::config::RegId::In, 0);
+        }
     }
 }
 
