@@ -1,0 +1,106 @@
+//! The simulator's own speed: the batch driver against a hand-written plain-integer forward
+//! difference loop over the same spans (the practical limit), and the cycle driver with and
+//! without the VCD observer.
+
+use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use rtl_model::config::RegId;
+use rtl_model::datapath::{NoObserver, Simulator, SpanInput};
+use rtl_model::{Datapath, DatapathConfig};
+use spanshade::trace::vcd_observer::VcdObserver;
+use spanshade::workload::{RandomWorkload, SpanF64, Workload};
+
+fn workload() -> Vec<SpanF64> {
+    RandomWorkload {
+        seed: 1,
+        spans: 2000,
+        max_angle_deg: 30.0,
+        max_len: 256,
+    }
+    .spans()
+}
+
+/// N += W; W += D per component in plain i64, from the model's own setup registers: what the
+/// loop costs with no quantization, overflow check or accounting.
+fn plain_fdiff(dp: &Datapath, inputs: &[SpanInput], out: &mut Vec<[i64; 3]>) {
+    let shift = dp.format(RegId::N).frac() - dp.format(RegId::W).frac();
+    let dshift = dp.format(RegId::W).frac() - dp.format(RegId::D).frac();
+    for s in inputs {
+        let r = dp.run_setup(s, 0);
+        let mut n =
+            r.q.map(|q| (q as i64) << (dp.format(RegId::N).frac() - dp.format(RegId::Q).frac()));
+        let mut w = r.w0.map(|x| x as i64);
+        let d = r.d.map(|x| x as i64);
+        for _ in 0..s.len {
+            out.push(n);
+            for c in 0..3 {
+                n[c] += w[c] << shift;
+                w[c] += if dshift >= 0 {
+                    d[c] << dshift
+                } else {
+                    d[c] >> -dshift
+                };
+            }
+        }
+    }
+}
+
+fn batch_vs_plain(c: &mut Criterion) {
+    let dp = Datapath::new(DatapathConfig::default()).unwrap();
+    let spans = workload();
+    let inputs: Vec<SpanInput> = spans
+        .iter()
+        .map(|s| dp.span_from_f64(s.nl, s.np, s.len as u64).unwrap())
+        .collect();
+    let pixels: u64 = inputs.iter().map(|s| s.len as u64).sum();
+    let mut g = c.benchmark_group("pixels");
+    g.throughput(Throughput::Elements(pixels));
+    g.bench_function("batch_driver_default", |b| {
+        let mut out = Vec::with_capacity(pixels as usize);
+        b.iter(|| {
+            out.clear();
+            for s in &inputs {
+                black_box(dp.run_span(s, &mut out));
+            }
+            black_box(out.len())
+        })
+    });
+    g.bench_function("plain_integer_fdiff", |b| {
+        let mut out = Vec::with_capacity(pixels as usize);
+        b.iter(|| {
+            out.clear();
+            plain_fdiff(&dp, &inputs, &mut out);
+            black_box(out.len())
+        })
+    });
+    g.finish();
+}
+
+fn cycle_driver(c: &mut Criterion) {
+    let dp = Datapath::new(DatapathConfig::default()).unwrap();
+    let spans: Vec<SpanF64> = workload().into_iter().take(200).collect();
+    let inputs: Vec<SpanInput> = spans
+        .iter()
+        .map(|s| dp.span_from_f64(s.nl, s.np, s.len as u64).unwrap())
+        .collect();
+    let cycles = Simulator::new(&dp)
+        .run_stream(inputs.iter().copied(), u64::MAX, &mut NoObserver)
+        .cycles;
+    let mut g = c.benchmark_group("cycle_driver");
+    g.throughput(Throughput::Elements(cycles));
+    g.bench_function(BenchmarkId::new("untraced", cycles), |b| {
+        b.iter(|| Simulator::new(&dp).run_stream(inputs.iter().copied(), u64::MAX, &mut NoObserver))
+    });
+    g.bench_function(BenchmarkId::new("vcd_to_sink", cycles), |b| {
+        b.iter(|| {
+            let mut sink = std::io::sink();
+            let mut obs = VcdObserver::new(&mut sink, &dp, &spans, "bench").unwrap();
+            let s = Simulator::new(&dp).run_stream(inputs.iter().copied(), u64::MAX, &mut obs);
+            obs.finish().unwrap();
+            s
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, batch_vs_plain, cycle_driver);
+criterion_main!(benches);
