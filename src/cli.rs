@@ -27,6 +27,8 @@ pub enum Command {
     Sweep(commands::sweep::SweepArgs),
     /// Write a VCD trace of the cycle driver (and a GTKWave savefile beside it).
     Trace(commands::trace::TraceArgs),
+    /// Golden vectors for RTL testbenches and bit-accuracy regression: write, --check, --update.
+    Golden(commands::golden::GoldenArgs),
     /// Print a design point (the default, or the one the flags describe) as TOML.
     Config(commands::config::ConfigArgs),
 }
@@ -51,5 +53,6 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Config(a) => commands::config::run(a),
         Command::Sweep(a) => commands::sweep::run(a),
         Command::Trace(a) => commands::trace::run(a),
+        Command::Golden(a) => commands::golden::run(a),
     }
 }

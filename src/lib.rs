@@ -8,6 +8,7 @@ pub mod cli;
 pub mod commands;
 pub mod design;
 pub mod error;
+pub mod golden;
 pub mod metrics;
 pub mod output;
 pub mod paper;

@@ -1,6 +1,7 @@
 //! One module per subcommand: its flags, their validation, and its run.
 
 pub mod config;
+pub mod golden;
 pub mod paper;
 pub mod quantize;
 pub mod span;

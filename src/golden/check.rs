@@ -1,0 +1,224 @@
+//! Checking a golden set: re-run the model on the set's own input words and compare every
+//! output word, bit for bit.
+
+use super::files::{Manifest, Signal, MANIFEST, SIGNALS, VERSION};
+use super::write::sha256_hex;
+use anyhow::{anyhow, bail, Context};
+use rtl_model::fixed_point::Format;
+use rtl_model::Datapath;
+use std::fmt;
+use std::path::Path;
+
+/// One differing word.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Mismatch {
+    pub file: String,
+    pub line: usize,
+    pub span: usize,
+    /// The pixel, for N.
+    pub pixel: Option<usize>,
+    /// e.g. `N_y`, `G_x`, `h`.
+    pub register: String,
+    pub expected: String,
+    pub actual: String,
+}
+
+impl fmt::Display for Mismatch {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "span {}", self.span)?;
+        if let Some(p) = self.pixel {
+            write!(f, " pixel {p}")?;
+        }
+        write!(
+            f,
+            " {}: expected {}, actual {} ({} line {})",
+            self.register, self.expected, self.actual, self.file, self.line
+        )
+    }
+}
+
+/// What a check found.
+#[derive(Clone, Debug, Default)]
+pub struct CheckReport {
+    pub words: usize,
+    /// The first differences, in file order.
+    pub first: Vec<Mismatch>,
+    pub mismatches: usize,
+    /// Files whose SHA-256 differs from the manifest's.
+    pub sha_mismatches: Vec<String>,
+}
+
+impl CheckReport {
+    pub fn passed(&self) -> bool {
+        self.mismatches == 0 && self.sha_mismatches.is_empty()
+    }
+}
+
+const SHOWN: usize = 10;
+
+pub fn read_manifest(dir: &Path) -> anyhow::Result<Manifest> {
+    let path = dir.join(MANIFEST);
+    let text = std::fs::read_to_string(&path)
+        .with_context(|| format!("{}: cannot read the manifest", path.display()))?;
+    let m: Manifest = toml::from_str(&text)
+        .map_err(|e| anyhow!("{}: malformed manifest: {e}", path.display()))?;
+    if m.version != VERSION {
+        bail!(
+            "{}: golden format version {}, this spanshade reads {VERSION}",
+            path.display(),
+            m.version
+        );
+    }
+    m.design
+        .validate()
+        .map_err(|e| anyhow!("{}: design point: {e}", path.display()))?;
+    Ok(m)
+}
+
+/// The words of one hex file, each checked for its digit count.
+fn read_words(
+    dir: &Path,
+    name: &str,
+    fmt: Format,
+    want: usize,
+) -> anyhow::Result<(Vec<i128>, String)> {
+    let path = dir.join(name);
+    let text = std::fs::read_to_string(&path)
+        .with_context(|| format!("{}: cannot read", path.display()))?;
+    let digits = fmt.hex_digits();
+    let mut words = Vec::with_capacity(want);
+    for (i, line) in text.lines().enumerate() {
+        let ok = line.len() == digits && line.bytes().all(|b| b.is_ascii_hexdigit());
+        let bits = if ok {
+            u128::from_str_radix(line, 16).ok()
+        } else {
+            None
+        };
+        match bits {
+            Some(b) if b <= fmt.bit_pattern(-1) => words.push(fmt.from_bit_pattern(b)),
+            _ => bail!(
+                "{}:{}: `{line}` is not a {digits}-digit hex word of {fmt}",
+                path.display(),
+                i + 1
+            ),
+        }
+    }
+    if words.len() != want {
+        bail!(
+            "{}: {} words, the manifest says {want} (truncated or extended?)",
+            path.display(),
+            words.len()
+        );
+    }
+    Ok((words, text))
+}
+
+fn hex(fmt: Format, raw: i128) -> String {
+    format!("{:0w$x}", fmt.bit_pattern(raw), w = fmt.hex_digits())
+}
+
+/// Re-run the model on the set in `dir` and compare. An unreadable or malformed set is an
+/// error; differing bits are a report.
+pub fn check(dir: &Path) -> anyhow::Result<CheckReport> {
+    let m = read_manifest(dir)?;
+    let dp = Datapath::new(m.design.clone())
+        .map_err(|e| anyhow!("{}: design point: {e}", dir.display()))?;
+    let cfg = dp.config();
+    let mut report = CheckReport::default();
+    let mut data = Vec::new();
+    for (name, sig) in SIGNALS.iter() {
+        let entry = m
+            .files
+            .iter()
+            .find(|f| f.name == *name)
+            .ok_or_else(|| anyhow!("{}: the manifest lists no {name}", dir.display()))?;
+        let want = if *sig == Signal::N {
+            3 * m.pixels
+        } else {
+            sig.per() * m.spans
+        };
+        if entry.words != want {
+            bail!(
+                "{}: {name}: the manifest says {} words, its counts {want}",
+                dir.display(),
+                entry.words
+            );
+        }
+        let (words, text) = read_words(dir, name, sig.format(cfg), want)?;
+        if sha256_hex(text.as_bytes()) != entry.sha256 {
+            report.sha_mismatches.push(name.to_string());
+        }
+        data.push(words);
+    }
+    let idx = |s: Signal| SIGNALS.iter().position(|(_, x)| *x == s).expect("listed");
+    let (nl, np, len) = (
+        &data[idx(Signal::Nl)],
+        &data[idx(Signal::Np)],
+        &data[idx(Signal::Len)],
+    );
+    let mut pixel_base = 0usize;
+    let mut out = Vec::new();
+    let axes = ["x", "y", "z"];
+    for span in 0..m.spans {
+        let v3 = |w: &Vec<i128>| [w[3 * span], w[3 * span + 1], w[3 * span + 2]];
+        let input = dp
+            .span_from_raw(v3(nl), v3(np), len[span] as u64)
+            .map_err(|e| anyhow!("{}: span {span}: {e}", dir.display()))?;
+        let setup = dp.run_setup(&input, 0);
+        out.clear();
+        dp.run_span(&input, &mut out);
+        if pixel_base + out.len() > m.pixels {
+            bail!(
+                "{}: the spans' lengths add up to more than the manifest's {} pixels",
+                dir.display(),
+                m.pixels
+            );
+        }
+        for (k, (name, sig)) in SIGNALS.iter().enumerate() {
+            let fmt = sig.format(cfg);
+            let (actual, first_word, pixel0): (Vec<i128>, usize, Option<usize>) = match sig {
+                Signal::Nl | Signal::Np | Signal::Len => continue,
+                Signal::Setup(f) => (f.words(&setup), span * sig.per(), None),
+                Signal::N => (
+                    out.iter().flatten().copied().collect(),
+                    3 * pixel_base,
+                    Some(0),
+                ),
+            };
+            for (j, a) in actual.iter().enumerate() {
+                let line = first_word + j;
+                let expected = data[k][line];
+                report.words += 1;
+                if expected != *a {
+                    report.mismatches += 1;
+                    if report.first.len() < SHOWN {
+                        let per = sig.per();
+                        let register = if per == 3 {
+                            format!("{}_{}", sig.name(), axes[j % 3])
+                        } else {
+                            sig.name()
+                        };
+                        report.first.push(Mismatch {
+                            file: name.to_string(),
+                            line: line + 1,
+                            span,
+                            pixel: pixel0.map(|_| j / 3),
+                            register,
+                            expected: hex(fmt, expected),
+                            actual: hex(fmt, *a),
+                        });
+                    }
+                }
+            }
+        }
+        pixel_base += out.len();
+    }
+    if pixel_base != m.pixels {
+        bail!(
+            "{}: the spans' lengths add up to {pixel_base} pixels, the manifest says {}",
+            dir.display(),
+            m.pixels
+        );
+    }
+    Ok(report)
+}

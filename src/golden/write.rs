@@ -1,0 +1,96 @@
+//! Writing a golden set.
+
+use super::files::{FileEntry, Manifest, Signal, MANIFEST, SIGNALS, VERSION};
+use super::spans::golden_spans;
+use crate::atomic_file::write_atomic;
+use anyhow::{anyhow, Context};
+use rtl_model::Datapath;
+use sha2::{Digest, Sha256};
+use std::path::Path;
+
+/// The workload of a set, and the command line recorded in its manifest.
+#[derive(Clone, Debug)]
+pub struct GoldenParams {
+    pub seed: u64,
+    pub spans: usize,
+    pub max_angle: f64,
+    pub max_len: u32,
+    pub command: String,
+}
+
+/// One word per line, `digits` hex digits, the two's-complement pattern at the format's width.
+pub fn hex_lines(words: &[i128], fmt: rtl_model::fixed_point::Format) -> String {
+    let digits = fmt.hex_digits();
+    let mut s = String::with_capacity(words.len() * (digits + 1));
+    for &w in words {
+        s.push_str(&format!("{:0digits$x}\n", fmt.bit_pattern(w)));
+    }
+    s
+}
+
+pub fn sha256_hex(bytes: &[u8]) -> String {
+    format!("{:x}", Sha256::digest(bytes))
+}
+
+/// Run the model over the set's spans and write every file and the manifest into `dir`.
+pub fn write_set(dir: &Path, dp: &Datapath, p: &GoldenParams) -> anyhow::Result<Manifest> {
+    let cfg = dp.config();
+    let spans = golden_spans(p.seed, p.spans, p.max_angle, p.max_len, cfg.max_len);
+    let inputs = spans
+        .iter()
+        .map(|s| dp.span_from_f64(s.nl, s.np, s.len as u64))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| anyhow!("golden span: {e}"))?;
+    let mut words: Vec<Vec<i128>> = vec![Vec::new(); SIGNALS.len()];
+    let mut out = Vec::new();
+    for s in &inputs {
+        let setup = dp.run_setup(s, 0);
+        out.clear();
+        dp.run_span(s, &mut out);
+        for (k, (_, sig)) in SIGNALS.iter().enumerate() {
+            match sig {
+                Signal::Nl => words[k].extend(s.nl),
+                Signal::Np => words[k].extend(s.np),
+                Signal::Len => words[k].push(s.len as i128),
+                Signal::Setup(f) => words[k].extend(f.words(&setup)),
+                Signal::N => words[k].extend(out.iter().flatten()),
+            }
+        }
+    }
+    std::fs::create_dir_all(dir)
+        .with_context(|| format!("--out {}: cannot create", dir.display()))?;
+    let mut files = Vec::new();
+    for (k, (name, sig)) in SIGNALS.iter().enumerate() {
+        let fmt = sig.format(cfg);
+        let text = hex_lines(&words[k], fmt);
+        write_atomic(&dir.join(name), text.as_bytes(), "--out")?;
+        files.push(FileEntry {
+            name: name.to_string(),
+            format: fmt.to_string(),
+            digits: fmt.hex_digits(),
+            per: if *sig == Signal::N { "pixel" } else { "span" }.into(),
+            words_each: sig.per(),
+            words: words[k].len(),
+            sha256: sha256_hex(text.as_bytes()),
+        });
+    }
+    let manifest = Manifest {
+        version: VERSION,
+        command: p.command.clone(),
+        seed: p.seed,
+        spans: inputs.len(),
+        max_angle: p.max_angle,
+        max_len: p.max_len,
+        pixels: inputs.iter().map(|s| s.len as usize).sum(),
+        setup_latency: dp.setup_latency(),
+        design: cfg.clone(),
+        files,
+    };
+    let text = format!(
+        "# spanshade golden vectors: see tests/golden/README.md. Written by `{}`.\n{}",
+        p.command,
+        toml::to_string(&manifest).map_err(|e| anyhow!("manifest: {e}"))?
+    );
+    write_atomic(&dir.join(MANIFEST), text.as_bytes(), "--out")?;
+    Ok(manifest)
+}
