@@ -21,7 +21,8 @@ fn workload() -> Vec<SpanF64> {
 
 /// N += W; W += D per component in plain i64, from the model's own setup registers: what the
 /// loop costs with no quantization, overflow check or accounting.
-fn plain_fdiff(dp: &Datapath, inputs: &[SpanInput], out: &mut Vec<[i64; 3]>) {
+fn plain_fdiff(dp: &Datapath, inputs: &[SpanInput]) -> i64 {
+    let mut sum = 0i64;
     let shift = dp.format(RegId::N).frac() - dp.format(RegId::W).frac();
     let dshift = dp.format(RegId::W).frac() - dp.format(RegId::D).frac();
     for s in inputs {
@@ -31,7 +32,7 @@ fn plain_fdiff(dp: &Datapath, inputs: &[SpanInput], out: &mut Vec<[i64; 3]>) {
         let mut w = r.w0.map(|x| x as i64);
         let d = r.d.map(|x| x as i64);
         for _ in 0..s.len {
-            out.push(n);
+            sum = sum.wrapping_add(n[0] ^ n[1] ^ n[2]);
             for c in 0..3 {
                 n[c] += w[c] << shift;
                 w[c] += if dshift >= 0 {
@@ -42,6 +43,7 @@ fn plain_fdiff(dp: &Datapath, inputs: &[SpanInput], out: &mut Vec<[i64; 3]>) {
             }
         }
     }
+    sum
 }
 
 fn batch_vs_plain(c: &mut Criterion) {
@@ -54,22 +56,28 @@ fn batch_vs_plain(c: &mut Criterion) {
     let pixels: u64 = inputs.iter().map(|s| s.len as u64).sum();
     let mut g = c.benchmark_group("pixels");
     g.throughput(Throughput::Elements(pixels));
+    // Both fold every emitted normal into a checksum, so that both do the same output work
+    // and neither is measured writing 8-16 MB of pixels to memory.
     g.bench_function("batch_driver_default", |b| {
-        let mut out = Vec::with_capacity(pixels as usize);
         b.iter(|| {
-            out.clear();
+            let mut sum = 0i64;
             for s in &inputs {
-                black_box(dp.run_span(s, &mut out));
+                black_box(
+                    dp.run_span_with(s, |n| sum = sum.wrapping_add((n[0] ^ n[1] ^ n[2]) as i64)),
+                );
             }
-            black_box(out.len())
+            black_box(sum)
         })
     });
     g.bench_function("plain_integer_fdiff", |b| {
-        let mut out = Vec::with_capacity(pixels as usize);
+        b.iter(|| black_box(plain_fdiff(&dp, &inputs)))
+    });
+    // What both of the above spend in the (shared) setup stage.
+    g.bench_function("setup_only", |b| {
         b.iter(|| {
-            out.clear();
-            plain_fdiff(&dp, &inputs, &mut out);
-            black_box(out.len())
+            for s in &inputs {
+                black_box(dp.run_setup(s, 0));
+            }
         })
     });
     g.finish();

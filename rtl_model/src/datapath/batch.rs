@@ -6,13 +6,16 @@ impl Datapath {
     /// Run one span: setup, then every pixel. The `len` emitted normals (raw in N's format) are
     /// appended to `out`; returns the span's overflow accounting.
     pub fn run_span(&self, input: &SpanInput, out: &mut Vec<Vec3Raw>) -> SpanOverflow {
+        self.run_span_with(input, |n| out.push(*n))
+    }
+
+    /// Run one span, handing each emitted normal (raw in N's format) to `emit` in pixel order.
+    #[inline]
+    pub fn run_span_with(&self, input: &SpanInput, mut emit: impl FnMut(&Vec3Raw)) -> SpanOverflow {
         let s = self.run_setup(input, 0);
         let mut it = self.load(&s);
-        out.push(it.n);
-        for _ in 1..input.len {
-            self.advance(&mut it);
-            out.push(it.n);
-        }
+        emit(&it.n);
+        self.advance_by(&mut it, input.len - 1, emit);
         it.ovf
     }
 

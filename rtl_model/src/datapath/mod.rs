@@ -61,6 +61,7 @@
 //! sees the registers after every edge. [`Datapath::run_span`] is the batch driver for sweeps:
 //! the same setup steps and the same pixel step, called in a loop without the pipeline control.
 
+mod adder;
 mod batch;
 mod cycle;
 mod iterate;
@@ -113,6 +114,9 @@ pub struct Datapath {
     coef: Vec<i128>,
     coef_overflows: u32,
     schedule: Vec<SetupStep>,
+    /// The fdiff loop's adders: N + W into N, W + D into W.
+    add_nw: adder::Adder,
+    add_wd: adder::Adder,
 }
 
 const CHECKED: &str = "exact intermediate exceeds 128 bits despite the design-point width check";
@@ -135,7 +139,12 @@ impl Datapath {
         let mut schedule = vec![SetupStep::Prep];
         schedule.extend((0..cfg.h.steps()).map(SetupStep::H));
         schedule.extend([SetupStep::G, SetupStep::PQ, SetupStep::Diff]);
+        let f = &cfg.formats;
+        let add_nw = adder::Adder::new(f.n, f.w, f.n, cfg.rounding, cfg.overflow);
+        let add_wd = adder::Adder::new(f.w, f.d, f.w, cfg.rounding, cfg.overflow);
         Ok(Datapath {
+            add_nw,
+            add_wd,
             rounding: cfg.rounding,
             overflow: cfg.overflow,
             cfg,
