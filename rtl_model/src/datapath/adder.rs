@@ -88,7 +88,7 @@ impl Adder {
     /// `b` on the destination grid for [`Adder::accumulate_shift`] `k`: shifted left, or
     /// rounded right by this adder's rounding.
     #[inline(always)]
-    pub fn to_dst_grid(&self, b: i64, k: i32) -> i64 {
+    pub fn on_dst_grid(&self, b: i64, k: i32) -> i64 {
         if k >= 0 {
             b << k as u32
         } else {
@@ -108,10 +108,6 @@ impl Adder {
     /// Whether [`Adder::add_narrow`] may be used: every operand and result fits an `i64`.
     pub fn is_narrow(&self) -> bool {
         self.narrow
-    }
-
-    pub fn rounding(&self) -> Rounding {
-        self.rounding
     }
 
     /// `q_dst(a + b)`; sets `overflowed` if it overflowed (and leaves it alone otherwise).
@@ -184,6 +180,7 @@ impl Adder {
     }
 
     /// The same adder without the i64 path (for tests that compare the two).
+    #[cfg(test)]
     pub fn wide(mut self) -> Adder {
         self.narrow = false;
         self

@@ -1,7 +1,7 @@
 //! The iteration stage: loading a span's coefficients and stepping one pixel. Shared by both
 //! drivers.
 
-use super::adder::{rounding_code, EVEN, NEAREST, TRUNC};
+use super::adder::{EVEN, NEAREST, TRUNC};
 use super::{add, mul, Datapath, IterRegs, SetupRegs, Vec3Raw};
 use crate::config::{IterMethod, RegId};
 use crate::fixed_point::{Exact, Rounding};
@@ -142,14 +142,14 @@ impl Datapath {
         let mut n = it.n.map(|x| x as i64);
         let mut w = it.w.map(|x| x as i64);
         let d = it.d.map(|x| x as i64);
-        let dq = d.map(|x| add_wd.to_dst_grid(x, kw));
+        let dq = d.map(|x| add_wd.on_dst_grid(x, kw));
         for _ in 0..steps {
             it.i += 1;
             let mut fits = true;
             let mut wn = [0i64; 3];
             for c in 0..3 {
                 // in place; the deltas let a pixel that overflows be redone from the old values
-                wn[c] = add_nw.to_dst_grid(w[c], kn);
+                wn[c] = add_nw.on_dst_grid(w[c], kn);
                 n[c] += wn[c];
                 w[c] += dq[c];
                 fits &= (n[c] >= nmin) & (n[c] <= nmax) & (w[c] >= wmin) & (w[c] <= wmax);
