@@ -134,6 +134,42 @@ fn row(id: &str, claim: String, paper: Option<f64>, measured: f64) -> ClaimRow {
     }
 }
 
+/// The speed rows: a claim holds when the measured speed-up reaches the paper's.
+pub fn speed_rows(r: &crate::speed::Ratios) -> Vec<ClaimRow> {
+    let note = "f32, spans of 32 px; indicative built-in timing, criterion is the reference";
+    let row = |id: &str, claim: &str, paper: f64, measured: f64| ClaimRow {
+        id: id.into(),
+        claim: format!("{claim} ({note})"),
+        paper: paper.to_string(),
+        measured,
+        holds: if measured >= paper { "yes" } else { "no" }.into(),
+    };
+    vec![
+        row(
+            "speed_midpoint",
+            "speed-up of the midpoint vector, poly h over 1/sqrt",
+            PAPER_SPEED_MIDPOINT,
+            r.midpoint,
+        ),
+        row(
+            "speed_quadratic",
+            "speed-up per span, Horner quadratic over lerp+normalise",
+            PAPER_SPEED_QUADRATIC,
+            r.quadratic,
+        ),
+        row(
+            "speed_fdiff",
+            "speed-up per span, forward differences over lerp+normalise",
+            PAPER_SPEED_FDIFF,
+            r.fdiff,
+        ),
+    ]
+}
+
+const PAPER_SPEED_MIDPOINT: f64 = 2.5;
+const PAPER_SPEED_QUADRATIC: f64 = 2.8;
+const PAPER_SPEED_FDIFF: f64 = 3.6;
+
 /// The paper's figures: quoted, never used to compute anything.
 const PAPER_H_CHEB2: f64 = 0.002;
 const PAPER_H_CHEB3: f64 = 0.00038;

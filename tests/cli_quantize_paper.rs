@@ -66,7 +66,15 @@ fn paper_csv_rows_are_computed() {
     let out = stdout(&o);
     let lines: Vec<&str> = out.lines().collect();
     assert_eq!(lines[0], "id,claim,paper,measured,holds");
-    assert_eq!(lines.len(), 12);
+    assert_eq!(lines.len(), 15);
+    for id in ["speed_midpoint", "speed_quadratic", "speed_fdiff"] {
+        assert!(
+            lines.iter().any(|l| l.starts_with(&format!("{id},"))),
+            "{id}"
+        );
+    }
+    let o = spanshade(&["paper", "--format", "csv", "--no-timing"]);
+    assert_eq!(stdout(&o).lines().count(), 12);
     let measured = |id: &str| -> f64 {
         let line = lines
             .iter()

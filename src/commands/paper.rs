@@ -1,18 +1,27 @@
 //! `spanshade paper`: the paper's accuracy claims beside this project's own measurements.
 
 use crate::output::{render, OutputFormat};
-use crate::paper::{measure_claims, ClaimRow, Grid};
+use crate::paper::{measure_claims, speed_rows, ClaimRow, Grid};
+use std::time::Duration;
 
 #[derive(clap::Args, Debug)]
 pub struct PaperArgs {
     /// Output: a table, CSV (columns id,claim,paper,measured,holds) or JSON.
     #[arg(long, value_enum, default_value_t)]
     pub format: OutputFormat,
+    /// Leave out the speed rows (their built-in timing takes about a second and varies).
+    #[arg(long)]
+    pub no_timing: bool,
 }
 
 pub fn run(a: PaperArgs) -> anyhow::Result<()> {
     let grid = Grid::default();
-    let rows: Vec<ClaimRow> = measure_claims(&grid);
+    let mut rows: Vec<ClaimRow> = measure_claims(&grid);
+    if !a.no_timing {
+        rows.extend(speed_rows(&crate::speed::indicative_ratios(
+            Duration::from_millis(150),
+        )));
+    }
     if a.format == OutputFormat::Table {
         println!("{}", grid.describe());
     }
