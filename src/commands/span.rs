@@ -5,6 +5,7 @@ use crate::metrics::PixelError;
 use crate::output::{render, OutputFormat};
 use crate::reference::vec3::{dot, norm, scale};
 use crate::reference::{slerp, Coefficients, V3};
+use crate::workload::t_of;
 use anyhow::{anyhow, bail};
 use rtl_model::config::{HMethod, RegId};
 use rtl_model::datapath::{SetupRegs, SpanOverflow};
@@ -171,18 +172,11 @@ pub fn run_one(dp: &Datapath, spec: &SpanSpec) -> anyhow::Result<SpanReport> {
     let nf = dp.format(RegId::N);
     let coeffs = Coefficients::new(spec.nl, spec.np, &dp.config().h);
     let mut floor = Vec::new();
-    match dp.config().iter {
-        rtl_model::config::IterMethod::Fdiff => coeffs.forward_differences(out.len(), &mut floor),
-        rtl_model::config::IterMethod::Horner => {
-            floor = (0..out.len())
-                .map(|i| coeffs.horner(t_of(i as u64, spec.len)))
-                .collect()
-        }
-    }
+    coeffs.pixels(dp.config().iter, out.len(), &mut floor);
     let mut pixels = Vec::with_capacity(out.len());
     let (mut max_err, mut floor_max) = (0.0f64, 0.0f64);
     for (i, raw) in out.iter().enumerate() {
-        let t = t_of(i as u64, spec.len);
+        let t = t_of(i as u32, spec.len as u32);
         let n = raw.map(|r| value(nf, r));
         let r = slerp(spec.nl, spec.np, t);
         let e = PixelError::of(n, r);
@@ -214,22 +208,14 @@ pub fn run_one(dp: &Datapath, spec: &SpanSpec) -> anyhow::Result<SpanReport> {
     })
 }
 
-/// t of pixel i in a span of `len` pixels: i/(len - 1), and 0 for a single pixel.
-pub fn t_of(i: u64, len: u64) -> f64 {
-    if len > 1 {
-        i as f64 / (len - 1) as f64
-    } else {
-        0.0
-    }
-}
-
 pub fn run(a: SpanArgs) -> anyhow::Result<()> {
     let cfg = a.design.resolve()?;
     let spec = span_spec(&a.nl, &a.np, a.len, &cfg.h)?;
     let dp = Datapath::new(cfg).map_err(|e| anyhow!("design point: {e}"))?;
     let rep = run_one(&dp, &spec)?;
     let summary = format!(
-        "max err_vec {} (float quadratic, nothing quantized: {}); overflows: {}",
+        "setup latency {} clocks; max err_vec {} (float quadratic, nothing quantized: {}); overflows: {}",
+        dp.setup_latency(),
         rep.max_err_vec,
         rep.floor_max_err_vec,
         if rep.overflows.is_empty() {

@@ -2,7 +2,7 @@
 //! evaluated by Horner or by forward differences (SPEC §1, §2), in f64.
 
 use super::vec3::{add, dot, scale, sub, V3};
-use rtl_model::config::HMethod;
+use rtl_model::config::{HMethod, IterMethod};
 
 /// The span's coefficients.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -26,6 +26,18 @@ impl Coefficients {
     /// ((G·t) + P)·t + Q.
     pub fn horner(&self, t: f64) -> V3 {
         add(scale(add(scale(self.g, t), self.p), t), self.q)
+    }
+
+    /// The `len` pixels at t = i/(len-1) by the iteration method (replacing `out`'s contents).
+    pub fn pixels(&self, iter: IterMethod, len: usize, out: &mut Vec<V3>) {
+        match iter {
+            IterMethod::Fdiff => self.forward_differences(len, out),
+            IterMethod::Horner => {
+                out.clear();
+                let dt = if len > 1 { 1.0 / (len - 1) as f64 } else { 0.0 };
+                out.extend((0..len).map(|i| self.horner(i as f64 * dt)));
+            }
+        }
     }
 
     /// The `len` pixels at t = i/(len-1) by forward differences: N += W; W += D.

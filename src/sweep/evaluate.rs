@@ -3,7 +3,7 @@
 
 use crate::metrics::PixelError;
 use crate::reference::{Coefficients, V3};
-use crate::workload::{t_of, Prepared};
+use crate::workload::{Prepared, SpanF64};
 use rayon::prelude::*;
 use rtl_model::config::{HMethod, IterMethod, RegId};
 use rtl_model::datapath::SpanOverflow;
@@ -84,10 +84,13 @@ fn finish(parts: Vec<Partial>) -> Stats {
     }
 }
 
-/// The design point's statistics over the workload.
-pub fn evaluate(dp: &Datapath, w: &Prepared) -> Stats {
-    let nf = dp.format(RegId::N);
-    let lsb = nf.lsb();
+/// Statistics of the normals `span_pixels` emits for every span of the workload (it appends a
+/// span's normals to the vector and may add to the overflow accounting), against the shared
+/// reference, chunk by chunk in parallel and merged in order.
+fn over_workload<F>(w: &Prepared, span_pixels: F) -> Stats
+where
+    F: Fn(&SpanF64, &mut Vec<V3>, &mut SpanOverflow) + Sync,
+{
     let parts: Vec<Partial> = w
         .spans
         .par_chunks(CHUNK)
@@ -96,42 +99,8 @@ pub fn evaluate(dp: &Datapath, w: &Prepared) -> Stats {
             let mut p = Partial::default();
             let mut out = Vec::with_capacity(w.max_len as usize);
             for (k, s) in chunk.iter().enumerate() {
-                let input = dp
-                    .span_from_f64(s.nl, s.np, s.len as u64)
-                    .expect("workload spans fit the design point (checked by the sweep)");
                 out.clear();
-                let o = dp.run_span(&input, &mut out);
-                p.overflow.merge(&o);
-                let base = w.offsets[c * CHUNK + k];
-                for (i, raw) in out.iter().enumerate() {
-                    let n: V3 = raw.map(|r| r as f64 * lsb);
-                    p.add(PixelError::of(n, w.refs[base + i]));
-                }
-            }
-            p
-        })
-        .collect();
-    finish(parts)
-}
-
-/// The float algorithm's statistics (same h and iteration, nothing quantized): the error floor.
-pub fn evaluate_float(h: &HMethod, iter: IterMethod, w: &Prepared) -> Stats {
-    let parts: Vec<Partial> = w
-        .spans
-        .par_chunks(CHUNK)
-        .enumerate()
-        .map(|(c, chunk)| {
-            let mut p = Partial::default();
-            let mut out = Vec::new();
-            for (k, s) in chunk.iter().enumerate() {
-                let coeffs = Coefficients::new(s.nl, s.np, h);
-                match iter {
-                    IterMethod::Fdiff => coeffs.forward_differences(s.len as usize, &mut out),
-                    IterMethod::Horner => {
-                        out.clear();
-                        out.extend((0..s.len).map(|i| coeffs.horner(t_of(i, s.len))));
-                    }
-                }
+                span_pixels(s, &mut out, &mut p.overflow);
                 let base = w.offsets[c * CHUNK + k];
                 for (i, n) in out.iter().enumerate() {
                     p.add(PixelError::of(*n, w.refs[base + i]));
@@ -141,6 +110,25 @@ pub fn evaluate_float(h: &HMethod, iter: IterMethod, w: &Prepared) -> Stats {
         })
         .collect();
     finish(parts)
+}
+
+/// The design point's statistics over the workload.
+pub fn evaluate(dp: &Datapath, w: &Prepared) -> Stats {
+    let lsb = dp.format(RegId::N).lsb();
+    over_workload(w, |s, out, overflow| {
+        let input = dp
+            .span_from_f64(s.nl, s.np, s.len as u64)
+            .expect("workload spans fit the design point (checked by the sweep)");
+        let o = dp.run_span_with(&input, |raw| out.push(raw.map(|r| r as f64 * lsb)));
+        overflow.merge(&o);
+    })
+}
+
+/// The float algorithm's statistics (same h and iteration, nothing quantized): the error floor.
+pub fn evaluate_float(h: &HMethod, iter: IterMethod, w: &Prepared) -> Stats {
+    over_workload(w, |s, out, _| {
+        Coefficients::new(s.nl, s.np, h).pixels(iter, s.len as usize, out)
+    })
 }
 
 #[cfg(test)]
