@@ -34,8 +34,15 @@ impl Coefficients {
             IterMethod::Fdiff => self.forward_differences(len, out),
             IterMethod::Horner => {
                 out.clear();
-                let dt = if len > 1 { 1.0 / (len - 1) as f64 } else { 0.0 };
-                out.extend((0..len).map(|i| self.horner(i as f64 * dt)));
+                // t exactly as the slerp reference has it: i / (len - 1)
+                let t = |i: usize| {
+                    if len > 1 {
+                        i as f64 / (len - 1) as f64
+                    } else {
+                        0.0
+                    }
+                };
+                out.extend((0..len).map(|i| self.horner(t(i))));
             }
         }
     }
