@@ -1,4 +1,34 @@
 //! VCD traces of the cycle driver, for GTKWave: a VCD observer, the signal list, the savefile.
+//!
+//! Round trip: write a trace, parse it back with the `vcd` crate, find the bits.
+//!
+//! ```
+//! use rtl_model::{datapath::Simulator, Datapath, DatapathConfig};
+//! use spanshade::{trace::vcd_observer::VcdObserver, workload::SpanF64};
+//! let dp = Datapath::new(DatapathConfig::default()).unwrap();
+//! let spans = [SpanF64 { nl: [1.0, 0.0, 0.0], np: [0.0, 1.0, 0.0], len: 4 }];
+//! let input = dp.span_from_f64(spans[0].nl, spans[0].np, 4).unwrap();
+//! let mut bytes = Vec::new();
+//! let mut obs = VcdObserver::new(&mut bytes, &dp, &spans, "doc").unwrap();
+//! Simulator::new(&dp).run_stream([input], 100, &mut obs);
+//! obs.finish().unwrap();
+//!
+//! let mut p = vcd::Parser::new(&bytes[..]);
+//! let header = p.parse_header().unwrap();
+//! let nx = header.find_var(&["spanshade", "iteration", "N_x"]).unwrap();
+//! assert_eq!(nx.index, Some(vcd::ReferenceIndex::Range(1, -22))); // s24f22: bit k weighs 2^k
+//! let values: Vec<String> = p
+//!     .filter_map(|c| match c.unwrap() {
+//!         vcd::Command::ChangeVector(id, v) if id == nx.code => {
+//!             Some(v.iter().map(|b| if b == vcd::Value::V1 { '1' } else { '0' }).collect())
+//!         }
+//!         _ => None,
+//!     })
+//!     .collect();
+//! // the reset value, then pixel 0 = Nl.x = 1.0 = 2^22 raw
+//! assert_eq!(values[0], "0".repeat(24));
+//! assert_eq!(values[1], format!("{:024b}", 1 << 22));
+//! ```
 
 pub mod gtkw;
 pub mod signals;
