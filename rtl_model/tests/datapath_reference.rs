@@ -371,3 +371,22 @@ fn narrow_formats_overflow_and_are_counted() {
     assert!(ovf.count(RegId::N) > 0, "{}", ovf.summary());
     assert_eq!(ovf.first_cycle(RegId::N), Some(dp.pixel_cycle(0)));
 }
+
+/// Regression: h was once unsigned in the `--frac` shorthand, and cheb2's first Horner partial
+/// sum (c2·r + c1 = -0.306 at r = 0) overflowed it on every 90° span.
+#[test]
+fn h_register_holds_negative_horner_partial_sums() {
+    for h in [HMethod::Cheb2, HMethod::Cheb3] {
+        let cfg = DatapathConfig {
+            h,
+            ..DatapathConfig::default()
+        };
+        let dp = Datapath::new(cfg).unwrap();
+        let s = dp
+            .span_from_f64([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], 16)
+            .unwrap();
+        let ovf = dp.run_span(&s, &mut Vec::new());
+        assert_eq!(ovf.count(RegId::H), 0, "{}", ovf.summary());
+        assert_eq!(ovf.total(), 0, "{}", ovf.summary());
+    }
+}
