@@ -63,6 +63,32 @@ proptest! {
     }
 }
 
+/// Regression: the range check of W once stopped at the last pixel, but the loop updates W once
+/// more after it (W = δ·N'(1 + δ/2)), and that update overflowed a W the bound called safe.
+#[test]
+fn w_range_covers_the_update_after_the_last_pixel() {
+    let mut cfg = DatapathConfig::from_frac(11, None, None, 7).unwrap();
+    cfg.h = HMethod::Exact;
+    cfg.rounding = Rounding::Trunc;
+    cfg.overflow = OverflowMode::Wrap;
+    let w = GridWorkload {
+        seed: 5786238031359906598,
+        spans: 36,
+        max_angle_deg: 116.345293040669,
+        max_len: 7,
+    };
+    let prepared = Prepared::new(&w);
+    let stats = evaluate(&Datapath::new(cfg.clone()).unwrap(), &prepared);
+    let env = FloatEnvelope::new(&cfg.h, w.max_angle_deg);
+    let bound = bound_err_vec(&cfg, &env, w.max_angle_deg, 7);
+    assert!(
+        stats.overflow.total() == 0 || bound.is_infinite(),
+        "{} overflows under a finite bound {bound}",
+        stats.overflow.summary()
+    );
+    assert!(stats.max_err_vec <= bound);
+}
+
 #[test]
 fn the_bound_is_finite_and_not_absurd_for_a_sensible_design() {
     let cfg = DatapathConfig::from_frac(16, None, None, 256).unwrap();

@@ -34,7 +34,8 @@
 //!
 //! The vector bound is `√3·max_len e_N` plus the float algorithm's error. It assumes no
 //! overflow: every register's value bound (its float range from the envelope plus its error) is
-//! checked against its format, and where one may not fit, the bound is +∞ (an overflow voids the
+//! checked against its format — W up to its last update, one step past the last pixel, where
+//! W = δ·N'(1 + δ/2) — and where one may not fit, the bound is +∞ (an overflow voids the
 //! linear analysis; the measured overflow count says what happened).
 
 use crate::paper::errors_up_to;
@@ -177,7 +178,10 @@ pub fn bound_err_vec(
                     + k * e_w0
                     + k * (k - 1.0) / 2.0 * (e_d + e_wd)
                     + k * e_nw;
-                let w_max = (env.chord_max + env.g_max) * delta + e_w0 + k * (e_d + e_wd);
+                // W_j = δ·N'((j + ½)δ) with N'(t) = (Np − Nl) + G(2t − 1), and the loop's last
+                // update (j = len − 1, after the last pixel) reaches t = 1 + δ/2.
+                let w_max =
+                    (env.chord_max + env.g_max * (1.0 + delta)) * delta + e_w0 + k * (e_d + e_wd);
                 ok &= fits(f.w, w_max, false);
                 e_n
             }
