@@ -6,13 +6,8 @@
 use std::path::PathBuf;
 use std::process::Command;
 
-fn have(tool: &str) -> bool {
-    Command::new("sh")
-        .arg("-c")
-        .arg(format!("command -v {tool}"))
-        .output()
-        .is_ok_and(|o| o.status.success())
-}
+mod common;
+use common::have;
 
 #[test]
 fn gtkwave_shows_every_signal_of_each_savefile() {

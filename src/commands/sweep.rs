@@ -118,8 +118,6 @@ impl SweepArgs {
             .or_else(|| is_default.then(|| DEFAULT_H.to_string()));
         if let Some(f) = &frac {
             axes.frac = parse_int_list("--frac", f)?;
-        } else if no_axes {
-            // a base design point alone: --frac rebuilds nothing; the point is the base
         }
         if let Some(g) = &self.guard_w {
             axes.guard_w = parse_int_list("--guard-w", g)?;

@@ -27,3 +27,12 @@ pub fn assert_fails_naming(args: &[&str], code: i32, needle: &str) {
     assert!(!err.contains("panicked"), "{args:?} panicked: {err}");
     assert!(err.contains(needle), "{args:?}: `{needle}` not in: {err}");
 }
+
+/// Whether `tool` is on the PATH (for tests that need GTKWave and skip without it).
+pub fn have(tool: &str) -> bool {
+    Command::new("sh")
+        .arg("-c")
+        .arg(format!("command -v {tool}"))
+        .output()
+        .is_ok_and(|o| o.status.success())
+}
