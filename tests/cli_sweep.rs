@@ -233,3 +233,38 @@ fn bad_sweep_flags_are_named_and_exit_2() {
         assert_fails_naming(&a, 2, needle);
     }
 }
+
+#[test]
+fn plots_are_written_as_svg_and_png() {
+    let dir = tempfile::tempdir().unwrap();
+    for (name, magic) in [("p.svg", &b"<svg"[..]), ("p.png", &b"\x89PNG"[..])] {
+        let path = dir.path().join(name);
+        let o = spanshade(&[
+            "sweep",
+            "--spans",
+            "40",
+            "--frac",
+            "8..=12",
+            "--workload",
+            "grid",
+            "-q",
+            "--target-lsb8",
+            "2",
+            "--plot",
+            path.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let bytes = std::fs::read(&path).unwrap();
+        assert!(bytes.len() > 2000, "{name}: {} bytes", bytes.len());
+        let head = if name.ends_with("svg") {
+            String::from_utf8_lossy(&bytes)
+                .find("<svg")
+                .map(|i| &bytes[i..])
+                .unwrap()
+                .to_vec()
+        } else {
+            bytes.clone()
+        };
+        assert!(head.starts_with(magic), "{name}");
+    }
+}
