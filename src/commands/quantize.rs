@@ -64,7 +64,7 @@ pub fn quantize_row(
         format: fmt.to_string(),
         value: text.trim().to_string(),
         raw: q.raw().to_string(),
-        hex: format!("0x{:0w$x}", q.bits(), w = fmt.hex_digits()),
+        hex: format!("0x{}", fmt.hex(q.raw())),
         quantized,
         error: quantized - v,
         overflow: if o { overflow.to_string() } else { "no".into() },

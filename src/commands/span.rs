@@ -114,7 +114,7 @@ pub struct SpanReport {
 }
 
 pub fn hex(fmt: Format, raw: i128) -> String {
-    format!("0x{:0w$x}", fmt.bit_pattern(raw), w = fmt.hex_digits())
+    format!("0x{}", fmt.hex(raw))
 }
 
 fn value(fmt: Format, raw: i128) -> f64 {

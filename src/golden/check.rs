@@ -113,10 +113,6 @@ fn read_words(
     Ok((words, text))
 }
 
-fn hex(fmt: Format, raw: i128) -> String {
-    format!("{:0w$x}", fmt.bit_pattern(raw), w = fmt.hex_digits())
-}
-
 /// Re-run the model on the set in `dir` and compare. An unreadable or malformed set is an
 /// error; differing bits are a report.
 pub fn check(dir: &Path) -> anyhow::Result<CheckReport> {
@@ -204,8 +200,8 @@ pub fn check(dir: &Path) -> anyhow::Result<CheckReport> {
                             span,
                             pixel: pixel0.map(|_| j / 3),
                             register,
-                            expected: hex(fmt, expected),
-                            actual: hex(fmt, *a),
+                            expected: fmt.hex(expected),
+                            actual: fmt.hex(*a),
                         });
                     }
                 }

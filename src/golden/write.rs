@@ -20,10 +20,10 @@ pub struct GoldenParams {
 
 /// One word per line, `digits` hex digits, the two's-complement pattern at the format's width.
 pub fn hex_lines(words: &[i128], fmt: rtl_model::fixed_point::Format) -> String {
-    let digits = fmt.hex_digits();
-    let mut s = String::with_capacity(words.len() * (digits + 1));
+    let mut s = String::with_capacity(words.len() * (fmt.hex_digits() + 1));
     for &w in words {
-        s.push_str(&format!("{:0digits$x}\n", fmt.bit_pattern(w)));
+        s.push_str(&fmt.hex(w));
+        s.push('\n');
     }
     s
 }

@@ -136,6 +136,11 @@ impl Format {
     pub fn hex_digits(self) -> usize {
         self.width().div_ceil(4) as usize
     }
+    /// The word's bit pattern as exactly [`Format::hex_digits`] lowercase hex digits (the form
+    /// `$readmemh` reads), e.g. `e000` for -0.5 in s16f14.
+    pub fn hex(self, raw: i128) -> String {
+        format!("{:0w$x}", self.bit_pattern(raw), w = self.hex_digits())
+    }
 }
 
 impl fmt::Display for Format {
