@@ -67,7 +67,9 @@ pub fn write_trace(
     let mut obs = VcdObserver::new(&mut out, dp, spans, &comment).with_context(ctx)?;
     let summary = Simulator::new(dp).run_stream(inputs, max_cycles, &mut obs);
     obs.finish().with_context(ctx)?;
-    drop(out);
+    out.into_inner()
+        .map_err(|e| e.into_error())
+        .with_context(ctx)?;
     let gtkw_path = vcd_path.with_extension("gtkw");
     let name = |p: &Path| {
         p.file_name()

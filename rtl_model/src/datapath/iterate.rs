@@ -1,7 +1,7 @@
 //! The iteration stage: loading a span's coefficients and stepping one pixel. Shared by both
 //! drivers.
 
-use super::adder::{EVEN, NEAREST, TRUNC};
+use super::adder::EVEN;
 use super::{add, mul, Datapath, IterRegs, SetupRegs, Vec3Raw};
 use crate::config::{IterMethod, RegId};
 use crate::fixed_point::{Exact, Rounding};
@@ -49,13 +49,12 @@ impl Datapath {
     #[inline]
     pub fn advance_by(&self, it: &mut IterRegs, steps: u32, mut emit: impl FnMut(&Vec3Raw)) {
         match self.config().iter {
+            // Narrow adders with trunc or nearest rounding are always accumulators, so the
+            // loop below them only ever sees `even`.
             IterMethod::Fdiff if self.fdiff_accumulates() => self.fdiff_accumulate(it, steps, emit),
             IterMethod::Fdiff if self.add_nw.is_narrow() && self.add_wd.is_narrow() => {
-                match self.config().rounding {
-                    Rounding::Trunc => self.fdiff_narrow::<TRUNC>(it, steps, emit),
-                    Rounding::Nearest => self.fdiff_narrow::<NEAREST>(it, steps, emit),
-                    Rounding::Even => self.fdiff_narrow::<EVEN>(it, steps, emit),
-                }
+                debug_assert_eq!(self.config().rounding, Rounding::Even);
+                self.fdiff_narrow_even(it, steps, emit)
             }
             IterMethod::Fdiff => {
                 for _ in 0..steps {
@@ -81,15 +80,11 @@ impl Datapath {
         }
     }
 
-    /// The fdiff loop with N, W, D in `i64` locals (every adder narrow) and the rounding mode
-    /// a constant: the same additions as the general loop above, bit for bit (tested).
+    /// The fdiff loop with N, W, D in `i64` locals (every adder narrow) for `even` rounding,
+    /// whose ties depend on the sum's parity and so do not split into accumulations: the same
+    /// additions as the general loop above, bit for bit (tested).
     #[inline]
-    fn fdiff_narrow<const R: u8>(
-        &self,
-        it: &mut IterRegs,
-        steps: u32,
-        mut emit: impl FnMut(&Vec3Raw),
-    ) {
+    fn fdiff_narrow_even(&self, it: &mut IterRegs, steps: u32, mut emit: impl FnMut(&Vec3Raw)) {
         let (add_nw, add_wd) = (self.add_nw, self.add_wd);
         let mut n = it.n.map(|x| x as i64);
         let mut w = it.w.map(|x| x as i64);
@@ -99,8 +94,8 @@ impl Datapath {
             let (mut n1, mut w1) = ([0i64; 3], [0i64; 3]);
             let mut fits = true;
             for c in 0..3 {
-                let (nq, nok) = add_nw.sum_narrow::<R>(n[c], w[c]);
-                let (wq, wok) = add_wd.sum_narrow::<R>(w[c], d[c]);
+                let (nq, nok) = add_nw.sum_narrow::<EVEN>(n[c], w[c]);
+                let (wq, wok) = add_wd.sum_narrow::<EVEN>(w[c], d[c]);
                 n1[c] = nq;
                 w1[c] = wq;
                 fits &= nok & wok;
@@ -109,8 +104,8 @@ impl Datapath {
                 // the rare pixel that overflows: wrap or saturate, and count, one by one
                 let (mut on, mut ow) = ([false; 3], [false; 3]);
                 for c in 0..3 {
-                    n1[c] = add_nw.add_narrow::<R>(n[c], w[c], &mut on[c]);
-                    w1[c] = add_wd.add_narrow::<R>(w[c], d[c], &mut ow[c]);
+                    n1[c] = add_nw.add_narrow::<EVEN>(n[c], w[c], &mut on[c]);
+                    w1[c] = add_wd.add_narrow::<EVEN>(w[c], d[c], &mut ow[c]);
                 }
                 self.note_fdiff_overflows(it, on, ow);
             }
