@@ -3,19 +3,18 @@
 //! normalise (sqrt and divide; and, in f32, the CPU's fast rsqrt) against the quadratic by
 //! Horner against forward differences, each including its per-span setup.
 
-use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use spanshade::speed::{
     midpoint_poly, midpoint_sqrt, span_fdiff, span_horner, span_nlerp, span_nlerp_rsqrt, Real,
     SpanPair,
 };
-use spanshade::workload::random_pair;
+use spanshade::workload::{random_pair, Prng};
+use std::hint::black_box;
 
 const PAIRS: usize = 256;
 
 fn pairs<T: Real>() -> Vec<SpanPair<T>> {
-    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    let mut rng = Prng::seed_from_u64(7);
     (0..PAIRS)
         .map(|i| {
             let (nl, np) = random_pair(&mut rng, (i % 90) as f64);

@@ -2,12 +2,13 @@
 //! difference loop over the same spans (the practical limit), and the cycle driver with and
 //! without the VCD observer.
 
-use criterion::{black_box, criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
 use rtl_model::config::RegId;
 use rtl_model::datapath::{NoObserver, Simulator, SpanInput};
 use rtl_model::{Datapath, DatapathConfig};
 use spanshade::trace::vcd_observer::VcdObserver;
 use spanshade::workload::{RandomWorkload, SpanF64, Workload};
+use std::hint::black_box;
 
 fn workload() -> Vec<SpanF64> {
     RandomWorkload {

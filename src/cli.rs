@@ -1,7 +1,7 @@
 //! The command line: one `clap` parser, one dispatch, one `Error: ...` line on failure.
 
 use crate::commands;
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, Parser, Subcommand};
 use std::process::ExitCode;
 
 #[derive(Parser, Debug)]
@@ -31,6 +31,10 @@ pub enum Command {
     Golden(commands::golden::GoldenArgs),
     /// Print a design point (the default, or the one the flags describe) as TOML.
     Config(commands::config::ConfigArgs),
+    /// Print a shell completion script (bash, zsh, fish, elvish, powershell).
+    Completions(commands::completions::CompletionsArgs),
+    /// Print a man page (roff), of spanshade or of one command.
+    Man(commands::man::ManArgs),
 }
 
 /// Parse the arguments, run the command, report an error on one line.
@@ -54,5 +58,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Sweep(a) => commands::sweep::run(a),
         Command::Trace(a) => commands::trace::run(a),
         Command::Golden(a) => commands::golden::run(a),
+        Command::Completions(a) => commands::completions::run(a, Cli::command()),
+        Command::Man(a) => commands::man::run(a, Cli::command()),
     }
 }

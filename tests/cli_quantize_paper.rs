@@ -92,3 +92,41 @@ fn paper_csv_rows_are_computed() {
     assert!((measured("len_err_cheb2") - 0.0121).abs() < 2e-4);
     assert!((measured("ang_err_exact") - 1.64).abs() < 0.01);
 }
+
+/// The table is for a terminal: every line fits 80 columns, every claim keeps its id, and the
+/// notes say how the speed rows were measured.
+#[test]
+fn paper_table_fits_80_columns() {
+    let o = spanshade(&["paper"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    for line in out.lines() {
+        assert!(
+            line.chars().count() <= 80,
+            "{} columns: {line}",
+            line.chars().count()
+        );
+    }
+    for id in ["h_err_cheb2", "ang_err_cheb3", "speed_fdiff"] {
+        assert!(out.lines().any(|l| l.starts_with(id)), "{id} in\n{out}");
+    }
+    assert!(out.contains("cargo bench --bench paper"), "{out}");
+    let o = spanshade(&["paper", "--no-timing"]);
+    let out = stdout(&o);
+    assert!(out.lines().all(|l| l.chars().count() <= 80), "{out}");
+    assert!(!out.contains("speed"), "{out}");
+    assert!(
+        out.contains("\nclaims that do not hold here: h_err_cheb2, h_err_cheb3\n"),
+        "{out}"
+    );
+}
+
+/// The whole `paper --no-timing` table, as a reader sees it (insta snapshot; after an intended
+/// change: `INSTA_UPDATE=always cargo test --release --test cli_quantize_paper`, or
+/// `cargo insta review`, and say why in the commit).
+#[test]
+fn paper_table_snapshot() {
+    let o = spanshade(&["paper", "--no-timing"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    insta::assert_snapshot!("paper_no_timing_table", stdout(&o));
+}

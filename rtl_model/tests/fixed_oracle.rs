@@ -1,6 +1,7 @@
 //! `fixed` is the oracle: for formats it can express, our run-time arithmetic gives the same raw
-//! bits as its `wrapping_*` / `saturating_*` operations and its float conversions. Where `fixed`
-//! has no matching mode, the oracle is plain i128 arithmetic written here.
+//! bits and the same overflow flag as its `overflowing_*` operations, the same bits as its
+//! `saturating_*` ones, and the same as its float conversions. Where `fixed` has no matching mode,
+//! the oracle is plain i128 arithmetic written here.
 
 use proptest::prelude::*;
 use rtl_model::fixed_point::{Exact, Format, Fx, OverflowMode, Rounding};
@@ -18,29 +19,38 @@ macro_rules! oracle {
             fn ours(bits: $Int) -> Fx {
                 Fx::from_raw(bits as i128, fmt()).unwrap()
             }
-            fn check(exact: Option<Exact>, wrapping: Fix, saturating: Fix) {
+            /// Our wrap and sat results and both overflow flags against `fixed`'s
+            /// `overflowing_*` (wrapped bits, overflowed) and `saturating_*`.
+            fn check(exact: Option<Exact>, (wrapped, overflowed): (Fix, bool), saturating: Fix) {
                 let e = exact.expect("exact intermediate fits");
-                let (w, _) = e.quantize(fmt(), Rounding::Trunc, OverflowMode::Wrap);
-                let (s, _) = e.quantize(fmt(), Rounding::Trunc, OverflowMode::Sat);
-                assert_eq!(w.raw(), wrapping.to_bits() as i128, "wrapping");
+                let (w, wo) = e.quantize(fmt(), Rounding::Trunc, OverflowMode::Wrap);
+                let (s, so) = e.quantize(fmt(), Rounding::Trunc, OverflowMode::Sat);
+                assert_eq!(w.raw(), wrapped.to_bits() as i128, "wrapping");
+                assert_eq!(wo, overflowed, "overflow flag under wrap");
                 assert_eq!(s.raw(), saturating.to_bits() as i128, "saturating");
+                assert_eq!(so, overflowed, "overflow flag under sat");
             }
             proptest! {
                 #![proptest_config(ProptestConfig::with_cases(CASES))]
                 #[test]
                 fn add(a in any::<$Int>(), b in any::<$Int>()) {
                     let (x, y) = (Fix::from_bits(a), Fix::from_bits(b));
-                    check(ours(a).checked_add(ours(b)), x.wrapping_add(y), x.saturating_add(y));
+                    check(ours(a).checked_add(ours(b)), x.overflowing_add(y), x.saturating_add(y));
                 }
                 #[test]
                 fn sub(a in any::<$Int>(), b in any::<$Int>()) {
                     let (x, y) = (Fix::from_bits(a), Fix::from_bits(b));
-                    check(ours(a).checked_sub(ours(b)), x.wrapping_sub(y), x.saturating_sub(y));
+                    check(ours(a).checked_sub(ours(b)), x.overflowing_sub(y), x.saturating_sub(y));
                 }
                 #[test]
                 fn mul(a in any::<$Int>(), b in any::<$Int>()) {
                     let (x, y) = (Fix::from_bits(a), Fix::from_bits(b));
-                    check(ours(a).checked_mul(ours(b)), x.wrapping_mul(y), x.saturating_mul(y));
+                    check(ours(a).checked_mul(ours(b)), x.overflowing_mul(y), x.saturating_mul(y));
+                }
+                #[test]
+                fn neg(a in any::<$Int>()) {
+                    let x = Fix::from_bits(a);
+                    check(ours(a).checked_neg(), x.overflowing_neg(), x.saturating_neg());
                 }
                 #[test]
                 fn from_f64(v in prop_oneof![
@@ -49,10 +59,13 @@ macro_rules! oracle {
                     any::<f64>().prop_filter("finite", |v| v.is_finite()),
                     (-1e-3f64..1e-3),
                 ]) {
-                    let (w, _) = Fx::from_f64(v, fmt(), OverflowMode::Wrap).unwrap();
+                    let (w, wo) = Fx::from_f64(v, fmt(), OverflowMode::Wrap).unwrap();
                     let (s, so) = Fx::from_f64(v, fmt(), OverflowMode::Sat).unwrap();
-                    prop_assert_eq!(w.raw(), Fix::wrapping_from_num(v).to_bits() as i128);
+                    let (fw, fo) = Fix::overflowing_from_num(v);
+                    prop_assert_eq!(w.raw(), fw.to_bits() as i128);
+                    prop_assert_eq!(wo, fo);
                     prop_assert_eq!(s.raw(), Fix::saturating_from_num(v).to_bits() as i128);
+                    prop_assert_eq!(so, fo);
                     prop_assert_eq!(so, Fix::checked_from_num(v).is_none());
                 }
                 #[test]

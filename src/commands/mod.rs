@@ -1,7 +1,9 @@
 //! One module per subcommand: its flags, their validation, and its run.
 
+pub mod completions;
 pub mod config;
 pub mod golden;
+pub mod man;
 pub mod paper;
 pub mod quantize;
 pub mod span;

@@ -1,7 +1,7 @@
 //! `spanshade paper`: the paper's accuracy claims beside this project's own measurements.
 
 use crate::output::{render, OutputFormat};
-use crate::paper::{measure_claims, speed_rows, ClaimRow, Grid};
+use crate::paper::{measure_claims, speed_rows, ClaimRow, Grid, SPEED_NOTE};
 use std::time::Duration;
 
 #[derive(clap::Args, Debug)]
@@ -22,17 +22,33 @@ pub fn run(a: PaperArgs) -> anyhow::Result<()> {
             Duration::from_millis(150),
         )));
     }
-    if a.format == OutputFormat::Table {
-        println!("{}", grid.describe());
+    let body = render(a.format, &rows)?;
+    if a.format != OutputFormat::Table {
+        return super::print_bytes(&body);
+    }
+    // A table is for a reader: the grid above it, the notes below it.
+    let mut out = format!("{}\n", grid.describe()).into_bytes();
+    out.extend_from_slice(&body);
+    if !a.no_timing {
+        out.extend_from_slice(format!("{SPEED_NOTE}\n").as_bytes());
     }
     let failed: Vec<&str> = rows
         .iter()
         .filter(|r| r.holds == "no")
         .map(|r| r.id.as_str())
         .collect();
-    super::print_bytes(&render(a.format, &rows)?)?;
-    if !failed.is_empty() && a.format == OutputFormat::Table {
-        println!("claims that do not hold here: {}", failed.join(", "));
+    if !failed.is_empty() {
+        out.extend_from_slice(b"claims that do not hold here:");
+        // one id per line once they no longer fit on one
+        let one_line = failed.join(", ");
+        if one_line.len() <= 48 {
+            out.extend_from_slice(format!(" {one_line}\n").as_bytes());
+        } else {
+            out.push(b'\n');
+            for id in failed {
+                out.extend_from_slice(format!("  {id}\n").as_bytes());
+            }
+        }
     }
-    Ok(())
+    super::print_bytes(&out)
 }

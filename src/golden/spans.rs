@@ -1,9 +1,7 @@
 //! The spans of a golden set: the edge cases first, then seeded random spans.
 
 use crate::reference::vec3::normalize;
-use crate::workload::{random_pair, SpanF64};
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
+use crate::workload::{random_pair, Prng, SpanF64};
 
 /// `n` spans (at least the edge cases): len 1 and 2, the unit's maximum length, ψ = 0, 90° and
 /// just under 180° (outside the fit), axis-aligned normals and negative components; then
@@ -78,10 +76,10 @@ pub fn golden_spans(
         },
     ];
     spans.retain(|s| s.len <= unit_max_len);
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut rng = Prng::seed_from_u64(seed);
     while spans.len() < n {
-        let psi = rng.gen_range(0.0..=max_angle);
-        let len = rng.gen_range(1..=max_len.min(unit_max_len));
+        let psi = rng.f64_inclusive(0.0, max_angle);
+        let len = rng.u32_inclusive(1, max_len.min(unit_max_len));
         let (nl, np) = random_pair(&mut rng, psi);
         spans.push(SpanF64 { nl, np, len });
     }

@@ -1,5 +1,7 @@
-//! Float (f64) references: slerp, nlerp, and the paper's quadratic.
+//! Float (f64) references: slerp, nlerp, the paper's quadratic, and the float algorithm's own
+//! error against slerp (the floor under every fixed-point design).
 
+pub mod errors;
 pub mod quadratic;
 pub mod slerp;
 pub mod vec3;

@@ -2,9 +2,7 @@
 //! Indicative only: criterion (`cargo bench --bench paper`) is the reference.
 
 use super::kernels::{midpoint_poly, midpoint_sqrt, span_fdiff, span_horner, span_nlerp, SpanPair};
-use crate::workload::{random_pair, SpanF64};
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
+use crate::workload::{random_pair, Prng, SpanF64};
 use std::hint::black_box;
 use std::time::{Duration, Instant};
 
@@ -34,7 +32,7 @@ fn time(budget: Duration, mut f: impl FnMut()) -> f64 {
 }
 
 pub fn indicative_ratios(budget_each: Duration) -> Ratios {
-    let mut rng = ChaCha8Rng::seed_from_u64(7);
+    let mut rng = Prng::seed_from_u64(7);
     let spans: Vec<SpanF64> = (0..256)
         .map(|i| {
             let (nl, np) = random_pair(&mut rng, (i % 90) as f64);

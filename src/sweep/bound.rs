@@ -38,7 +38,7 @@
 //! W = δ·N'(1 + δ/2) — and where one may not fit, the bound is +∞ (an overflow voids the
 //! linear analysis; the measured overflow count says what happened).
 
-use crate::paper::errors_up_to;
+use crate::reference::errors::errors_up_to;
 use rtl_model::config::{DatapathConfig, HMethod, IterMethod};
 use rtl_model::fixed_point::{Format, Rounding};
 

@@ -1,9 +1,7 @@
 //! `grid`: a ψ × len lattice, ψ from 0 to ψmax and len from 2 to Lmax, each evenly spaced, with
 //! a seeded random orientation per span.
 
-use super::{random_pair, SpanF64, Workload};
-use rand::SeedableRng;
-use rand_chacha::ChaCha8Rng;
+use super::{random_pair, Prng, SpanF64, Workload};
 
 #[derive(Clone, Debug)]
 pub struct GridWorkload {
@@ -38,7 +36,7 @@ impl Workload for GridWorkload {
     }
     fn spans(&self) -> Vec<SpanF64> {
         let (na, nl) = self.sides();
-        let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
+        let mut rng = Prng::seed_from_u64(self.seed);
         let mut out = Vec::with_capacity(na * nl);
         for a in 0..na {
             let psi = if na > 1 {

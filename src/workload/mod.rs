@@ -5,14 +5,15 @@
 
 pub mod args;
 mod grid;
+pub mod prng;
 mod random;
 
 pub use grid::GridWorkload;
+pub use prng::Prng;
 pub use random::RandomWorkload;
 
 use crate::reference::vec3::{add, cross, dot, normalize, scale};
 use crate::reference::{slerp, V3};
-use rand::Rng;
 
 /// One span in floats: unit end normals and a length.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -40,16 +41,16 @@ pub enum WorkloadKind {
 }
 
 /// A uniformly random unit vector (z uniform in [-1, 1], azimuth uniform).
-pub fn random_unit(rng: &mut impl Rng) -> V3 {
-    let z: f64 = rng.gen_range(-1.0..=1.0);
-    let phi: f64 = rng.gen_range(0.0..std::f64::consts::TAU);
+pub fn random_unit(rng: &mut Prng) -> V3 {
+    let z = rng.f64_inclusive(-1.0, 1.0);
+    let phi = rng.f64_below(0.0, std::f64::consts::TAU);
     let rxy = (1.0 - z * z).max(0.0).sqrt();
     [rxy * phi.cos(), rxy * phi.sin(), z]
 }
 
 /// A random pair of unit vectors `psi_deg` apart: Nl uniform, Np rotated from it toward a
 /// random perpendicular direction.
-pub fn random_pair(rng: &mut impl Rng, psi_deg: f64) -> (V3, V3) {
+pub fn random_pair(rng: &mut Prng, psi_deg: f64) -> (V3, V3) {
     let a = random_unit(rng);
     let b = loop {
         let u = random_unit(rng);

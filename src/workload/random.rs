@@ -1,8 +1,6 @@
 //! `random`: span angle uniform in [0, ψmax], random orientation, length uniform in [2, Lmax].
 
-use super::{random_pair, SpanF64, Workload};
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
+use super::{random_pair, Prng, SpanF64, Workload};
 
 #[derive(Clone, Debug)]
 pub struct RandomWorkload {
@@ -26,12 +24,13 @@ impl Workload for RandomWorkload {
         self.max_len
     }
     fn spans(&self) -> Vec<SpanF64> {
-        // ChaCha8 with a u64 seed: the same spans on every platform and every run.
-        let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
+        // The pinned generator: the same spans on every platform, every run and every release
+        // of the crates.
+        let mut rng = Prng::seed_from_u64(self.seed);
         (0..self.spans)
             .map(|_| {
-                let psi = rng.gen_range(0.0..=self.max_angle_deg);
-                let len = rng.gen_range(2..=self.max_len);
+                let psi = rng.f64_inclusive(0.0, self.max_angle_deg);
+                let len = rng.u32_inclusive(2, self.max_len);
                 let (nl, np) = random_pair(&mut rng, psi);
                 SpanF64 { nl, np, len }
             })

@@ -19,13 +19,20 @@ pub fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
-/// The command failed with exit status `code`, one `Error:` line naming `needle`, and no panic.
+/// `spanshade` as an `assert_cmd` command: `cmd().args(..).assert().success().stdout(pred)`,
+/// whose failures print the command line, its status and both streams.
+pub fn cmd() -> assert_cmd::Command {
+    assert_cmd::Command::new(env!("CARGO_BIN_EXE_spanshade"))
+}
+
+/// The command failed with exit status `code`, saying `needle` on stderr, without a panic.
 pub fn assert_fails_naming(args: &[&str], code: i32, needle: &str) {
-    let o = spanshade(args);
-    let err = stderr(&o);
-    assert_eq!(o.status.code(), Some(code), "{args:?}: {err}");
-    assert!(!err.contains("panicked"), "{args:?} panicked: {err}");
-    assert!(err.contains(needle), "{args:?}: `{needle}` not in: {err}");
+    use predicates::prelude::*;
+    cmd()
+        .args(args)
+        .assert()
+        .code(code)
+        .stderr(predicate::str::contains(needle).and(predicate::str::contains("panicked").not()));
 }
 
 /// Whether `tool` is on the PATH (for tests that need GTKWave and skip without it).
