@@ -114,8 +114,14 @@ fn config_prints_a_design_point_that_loads_back() {
     assert!(o.status.success(), "{}", stderr(&o));
     let text = stdout(&o);
     let cfg = rtl_model::DatapathConfig::from_toml_str(&text).unwrap();
-    assert_eq!(cfg.formats.d.to_string(), "s40f38");
-    assert_eq!(cfg.formats.input.to_string(), "s22f20");
+    assert_eq!(
+        cfg.formats[rtl_model::config::RegId::D].to_string(),
+        "s40f38"
+    );
+    assert_eq!(
+        cfg.formats[rtl_model::config::RegId::In].to_string(),
+        "s22f20"
+    );
     // and the file drives another command
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("dp.toml");

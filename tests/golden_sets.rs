@@ -59,7 +59,7 @@ fn the_sets_cover_the_design_space() {
     for o in OverflowMode::ALL {
         // a narrow point with overflows under each mode: N cannot hold 1.0
         assert!(
-            has(&|c| c.overflow == o && c.formats.n.max_value() < 1.0),
+            has(&|c| c.overflow == o && c.formats[rtl_model::config::RegId::N].max_value() < 1.0),
             "{o}"
         );
     }

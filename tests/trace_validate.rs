@@ -222,7 +222,7 @@ fn check_accumulation(p: &Parsed, what: &str) -> usize {
     if p.cfg.iter != IterMethod::Fdiff {
         return 0;
     }
-    let (nf, wf) = (p.cfg.formats.n, p.cfg.formats.w);
+    let (nf, wf) = (p.cfg.formats[RegId::N], p.cfg.formats[RegId::W]);
     assert!(
         nf.frac() >= wf.frac(),
         "{what}: N must keep W's fraction bits for an exact sum"

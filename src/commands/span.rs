@@ -7,6 +7,7 @@ use crate::reference::vec3::{dot, norm, scale};
 use crate::reference::{slerp, Coefficients, V3};
 use crate::workload::t_of;
 use anyhow::{anyhow, bail};
+use rtl_model::config::registers::{in_listing_order, Golden};
 use rtl_model::config::{HMethod, RegId};
 use rtl_model::datapath::{SetupRegs, SpanOverflow};
 use rtl_model::fixed_point::{Format, Fx};
@@ -121,29 +122,25 @@ fn value(fmt: Format, raw: i128) -> f64 {
     Fx::from_raw(raw, fmt).map(Fx::to_f64).unwrap_or(f64::NAN)
 }
 
+/// The setup registers as golden sets record them (the table's `Golden::Setup` rows), in
+/// listing order.
 fn setup_rows(dp: &Datapath, s: &SetupRegs) -> Vec<RegRow> {
     let mut rows = Vec::new();
-    let mut push = |name: String, reg: RegId, raw: i128| {
-        let f = dp.format(reg);
-        rows.push(RegRow {
-            register: name,
-            format: f.to_string(),
-            hex: hex(f, raw),
-            value: value(f, raw),
-        });
-    };
-    push("r".into(), RegId::R, s.r);
-    push("h".into(), RegId::H, s.h);
-    push("dt".into(), RegId::Dt, s.dt);
-    for (name, reg, v) in [
-        ("G", RegId::G, s.g),
-        ("P", RegId::P, s.p),
-        ("Q", RegId::Q, s.q),
-        ("W0", RegId::W, s.w0),
-        ("D", RegId::D, s.d),
-    ] {
-        for (c, axis) in ["x", "y", "z"].iter().enumerate() {
-            push(format!("{name}_{axis}"), reg, v[c]);
+    for reg in in_listing_order() {
+        let Golden::Setup { name, .. } = reg.golden else {
+            continue;
+        };
+        let f = dp.format(reg.id);
+        let words = s
+            .words(reg.id)
+            .expect("a golden setup register is a setup register");
+        for (register, &raw) in reg.component_names(name).into_iter().zip(words) {
+            rows.push(RegRow {
+                register,
+                format: f.to_string(),
+                hex: hex(f, raw),
+                value: value(f, raw),
+            });
         }
     }
     rows

@@ -4,6 +4,7 @@ use crate::atomic_file::{check_writable, write_atomic};
 use crate::design::load_config;
 use crate::output::{render, OutputFormat};
 use crate::progress::Progress;
+use crate::sweep::answer::answer;
 use crate::sweep::axes::{parse_int_list, parse_name_list, Axes, Vary};
 use crate::sweep::row::{rows, PointResult, SweepRow, TableRow, Target};
 use crate::sweep::{plot, run_sweep};
@@ -195,52 +196,6 @@ pub fn render_rows(
         }
         f => render(f, rows),
     }
-}
-
-/// The answer to the sweep's question, in words.
-pub fn answer(rows: &[SweepRow], target: Option<Target>, workload: &str) -> String {
-    let mut s = format!("\nworkload: {workload}\n");
-    let floor = rows
-        .iter()
-        .map(|r| r.floor_max_err_vec)
-        .fold(f64::INFINITY, f64::min);
-    if floor.is_finite() {
-        s += &format!(
-            "error floor (float algorithm, nothing quantized): max err_vec {} ({} 8-bit levels) at best\n",
-            crate::output::human_f64(floor),
-            crate::output::human_f64(255.0 * floor)
-        );
-    }
-    let front: Vec<&str> = rows
-        .iter()
-        .filter(|r| r.pareto == "yes")
-        .map(|r| r.config.as_str())
-        .collect();
-    s += &format!("Pareto front (cost vs max err_vec): {}\n", front.join(" "));
-    if let Some(t) = target {
-        let pts: Vec<(u64, f64)> = rows.iter().map(|r| (r.cost_bits, r.max_err_vec)).collect();
-        let meets: Vec<bool> = rows.iter().map(|r| r.meets_target == "yes").collect();
-        match crate::sweep::pareto::cheapest(&pts, &meets) {
-            Some(i) => {
-                let r = &rows[i];
-                s += &format!(
-                    "cheapest meeting the target ({}): {} ({}), {} bits, max err_vec {} = {} levels, max angle {} deg; N {}, W {}, D {}\n",
-                    t.describe(),
-                    r.config,
-                    r.label,
-                    r.cost_bits,
-                    crate::output::human_f64(r.max_err_vec),
-                    crate::output::human_f64(r.max_err_lsb8),
-                    crate::output::human_f64(r.max_err_ang_deg),
-                    r.fmt_n,
-                    r.fmt_w,
-                    r.fmt_d
-                );
-            }
-            None => s += &format!("no design point meets the target ({})\n", t.describe()),
-        }
-    }
-    s
 }
 
 pub fn run(a: SweepArgs) -> anyhow::Result<()> {

@@ -128,7 +128,7 @@ pub fn check(dir: &Path) -> anyhow::Result<CheckReport> {
             .iter()
             .find(|f| f.name == *name)
             .ok_or_else(|| anyhow!("{}: the manifest lists no {name}", dir.display()))?;
-        let want = if *sig == Signal::N {
+        let want = if sig.per_pixel() {
             3 * m.pixels
         } else {
             sig.per() * m.spans
@@ -146,12 +146,11 @@ pub fn check(dir: &Path) -> anyhow::Result<CheckReport> {
         }
         data.push(words);
     }
-    let idx = |s: Signal| SIGNALS.iter().position(|(_, x)| *x == s).expect("listed");
-    let (nl, np, len) = (
-        &data[idx(Signal::Nl)],
-        &data[idx(Signal::Np)],
-        &data[idx(Signal::Len)],
-    );
+    let find =
+        |f: fn(&Signal) -> bool| &data[SIGNALS.iter().position(|(_, x)| f(x)).expect("listed")];
+    let nl = find(|s| matches!(s, Signal::Input { end: 0, .. }));
+    let np = find(|s| matches!(s, Signal::Input { end: 1, .. }));
+    let len = find(|s| *s == Signal::Len);
     let mut pixel_base = 0usize;
     let mut out = Vec::new();
     let axes = ["x", "y", "z"];
@@ -172,15 +171,12 @@ pub fn check(dir: &Path) -> anyhow::Result<CheckReport> {
         }
         for (k, (name, sig)) in SIGNALS.iter().enumerate() {
             let fmt = sig.format(cfg);
-            let (actual, first_word, pixel0): (Vec<i128>, usize, Option<usize>) = match sig {
-                Signal::Nl | Signal::Np | Signal::Len => continue,
-                Signal::Setup(f) => (f.words(&setup), span * sig.per(), None),
-                Signal::N => (
-                    out.iter().flatten().copied().collect(),
-                    3 * pixel_base,
-                    Some(0),
-                ),
+            let (first_word, pixel0) = match sig {
+                Signal::Input { .. } | Signal::Len => continue,
+                Signal::Setup(_) => (span * sig.per(), None),
+                Signal::Pixels(_) => (sig.per() * pixel_base, Some(0)),
             };
+            let actual = sig.words(&input, &setup, &out);
             for (j, a) in actual.iter().enumerate() {
                 let line = first_word + j;
                 let expected = data[k][line];
@@ -192,13 +188,13 @@ pub fn check(dir: &Path) -> anyhow::Result<CheckReport> {
                         let register = if per == 3 {
                             format!("{}_{}", sig.name(), axes[j % 3])
                         } else {
-                            sig.name()
+                            sig.name().to_string()
                         };
                         report.first.push(Mismatch {
                             file: name.to_string(),
                             line: line + 1,
                             span,
-                            pixel: pixel0.map(|_| j / 3),
+                            pixel: pixel0.map(|_| j / per),
                             register,
                             expected: fmt.hex(expected),
                             actual: fmt.hex(*a),

@@ -1,119 +1,103 @@
 //! The layout of a golden set: its manifest and its hex files.
 
+use rtl_model::config::registers::{in_listing_order, Golden};
 use rtl_model::config::{DatapathConfig, RegId};
-use rtl_model::datapath::{SetupRegs, Vec3Raw};
+use rtl_model::datapath::{SetupRegs, SpanInput, Vec3Raw};
 use rtl_model::fixed_point::Format;
 use serde::{Deserialize, Serialize};
+use std::sync::LazyLock;
 
 pub const MANIFEST: &str = "manifest.toml";
 pub const VERSION: u32 = 1;
 
-/// What one hex file holds.
+/// What one hex file holds. The files come from the register table ([`Golden`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Signal {
-    /// Inputs, per span.
-    Nl,
-    Np,
+    /// One end normal of the span's input (0: Nl, 1: Np), per span, in `reg`'s format.
+    Input { reg: RegId, end: usize },
+    /// The span's length, per span.
     Len,
-    /// Setup registers, per span.
-    Setup(SetupField),
-    /// Every emitted normal, per pixel.
-    N,
+    /// A register's value after setup, per span.
+    Setup(RegId),
+    /// Every emitted value of a register, per pixel.
+    Pixels(RegId),
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum SetupField {
-    R,
-    H,
-    Dt,
-    G,
-    P,
-    Q,
-    W0,
-    D,
-}
-
-/// Every file of a set, in manifest order: (file name, signal).
-pub const SIGNALS: [(&str, Signal); 12] = [
-    ("nl.hex", Signal::Nl),
-    ("np.hex", Signal::Np),
-    ("len.hex", Signal::Len),
-    ("r.hex", Signal::Setup(SetupField::R)),
-    ("h.hex", Signal::Setup(SetupField::H)),
-    ("dt.hex", Signal::Setup(SetupField::Dt)),
-    ("g.hex", Signal::Setup(SetupField::G)),
-    ("p.hex", Signal::Setup(SetupField::P)),
-    ("q.hex", Signal::Setup(SetupField::Q)),
-    ("w0.hex", Signal::Setup(SetupField::W0)),
-    ("d.hex", Signal::Setup(SetupField::D)),
-    ("n.hex", Signal::N),
-];
-
-impl SetupField {
-    pub fn reg(self) -> RegId {
-        match self {
-            SetupField::R => RegId::R,
-            SetupField::H => RegId::H,
-            SetupField::Dt => RegId::Dt,
-            SetupField::G => RegId::G,
-            SetupField::P => RegId::P,
-            SetupField::Q => RegId::Q,
-            SetupField::W0 => RegId::W,
-            SetupField::D => RegId::D,
+/// Every file of a set, in manifest order: the inputs, len, the setup registers (in the
+/// table's listing order), then the per-pixel outputs.
+pub static SIGNALS: LazyLock<Vec<(&'static str, Signal)>> = LazyLock::new(|| {
+    let regs = in_listing_order();
+    let mut v = Vec::new();
+    for r in &regs {
+        if let Golden::Inputs(ends) = r.golden {
+            for (end, (file, _)) in ends.into_iter().enumerate() {
+                v.push((file, Signal::Input { reg: r.id, end }));
+            }
         }
     }
-    pub fn name(self) -> &'static str {
-        match self {
-            SetupField::R => "r",
-            SetupField::H => "h",
-            SetupField::Dt => "dt",
-            SetupField::G => "G",
-            SetupField::P => "P",
-            SetupField::Q => "Q",
-            SetupField::W0 => "W0",
-            SetupField::D => "D",
+    v.push(("len.hex", Signal::Len));
+    for r in &regs {
+        if let Golden::Setup { file, .. } = r.golden {
+            v.push((file, Signal::Setup(r.id)));
         }
     }
-    /// The words of this register of one span (1 for scalars, x y z for vectors).
-    pub fn words(self, s: &SetupRegs) -> Vec<i128> {
-        let v = |x: Vec3Raw| x.to_vec();
-        match self {
-            SetupField::R => vec![s.r],
-            SetupField::H => vec![s.h],
-            SetupField::Dt => vec![s.dt],
-            SetupField::G => v(s.g),
-            SetupField::P => v(s.p),
-            SetupField::Q => v(s.q),
-            SetupField::W0 => v(s.w0),
-            SetupField::D => v(s.d),
+    for r in &regs {
+        if let Golden::Pixels(file) = r.golden {
+            v.push((file, Signal::Pixels(r.id)));
         }
     }
-}
+    v
+});
 
 impl Signal {
     /// The format of the words (`len` is an unsigned integer wide enough for max_len).
     pub fn format(self, cfg: &DatapathConfig) -> Format {
         match self {
-            Signal::Nl | Signal::Np => cfg.formats.input,
             Signal::Len => Format::unsigned(32 - cfg.max_len.leading_zeros(), 0),
-            Signal::Setup(f) => cfg.formats.get(f.reg()),
-            Signal::N => cfg.formats.n,
+            Signal::Input { reg, .. } | Signal::Setup(reg) | Signal::Pixels(reg) => {
+                cfg.formats[reg]
+            }
         }
     }
-    /// Words per span (or per pixel, for N).
+    /// Words per span (or per pixel).
     pub fn per(self) -> usize {
         match self {
-            Signal::Len | Signal::Setup(SetupField::R | SetupField::H | SetupField::Dt) => 1,
-            _ => 3,
+            Signal::Len => 1,
+            Signal::Input { reg, .. } | Signal::Setup(reg) | Signal::Pixels(reg) => {
+                reg.reg().shape.words()
+            }
         }
     }
-    pub fn name(self) -> String {
+    /// Whether it has words per pixel (else per span).
+    pub fn per_pixel(self) -> bool {
+        matches!(self, Signal::Pixels(_))
+    }
+    /// Its name in reports: `Nl`, `len`, `W0`, `N`.
+    pub fn name(self) -> &'static str {
         match self {
-            Signal::Nl => "Nl".into(),
-            Signal::Np => "Np".into(),
-            Signal::Len => "len".into(),
-            Signal::Setup(f) => f.name().into(),
-            Signal::N => "N".into(),
+            Signal::Len => "len",
+            Signal::Input { reg, end } => match reg.reg().golden {
+                Golden::Inputs(ends) => ends[end].1,
+                _ => reg.name(),
+            },
+            Signal::Setup(reg) => match reg.reg().golden {
+                Golden::Setup { name, .. } => name,
+                _ => reg.name(),
+            },
+            Signal::Pixels(reg) => reg.name(),
+        }
+    }
+    /// Its words for one span: the inputs, the setup registers after setup, or the pixels.
+    pub fn words(self, input: &SpanInput, setup: &SetupRegs, pixels: &[Vec3Raw]) -> Vec<i128> {
+        match self {
+            Signal::Input { end: 0, .. } => input.nl.to_vec(),
+            Signal::Input { .. } => input.np.to_vec(),
+            Signal::Len => vec![input.len as i128],
+            Signal::Setup(reg) => setup
+                .words(reg)
+                .expect("a register recorded after setup is a setup register")
+                .to_vec(),
+            Signal::Pixels(_) => pixels.iter().flatten().copied().collect(),
         }
     }
 }

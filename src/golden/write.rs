@@ -1,6 +1,6 @@
 //! Writing a golden set.
 
-use super::files::{FileEntry, Manifest, Signal, MANIFEST, SIGNALS, VERSION};
+use super::files::{FileEntry, Manifest, MANIFEST, SIGNALS, VERSION};
 use super::spans::golden_spans;
 use crate::atomic_file::write_atomic;
 use anyhow::{anyhow, Context};
@@ -48,13 +48,7 @@ pub fn write_set(dir: &Path, dp: &Datapath, p: &GoldenParams) -> anyhow::Result<
         out.clear();
         dp.run_span(s, &mut out);
         for (k, (_, sig)) in SIGNALS.iter().enumerate() {
-            match sig {
-                Signal::Nl => words[k].extend(s.nl),
-                Signal::Np => words[k].extend(s.np),
-                Signal::Len => words[k].push(s.len as i128),
-                Signal::Setup(f) => words[k].extend(f.words(&setup)),
-                Signal::N => words[k].extend(out.iter().flatten()),
-            }
+            words[k].extend(sig.words(s, &setup, &out));
         }
     }
     std::fs::create_dir_all(dir)
@@ -68,7 +62,7 @@ pub fn write_set(dir: &Path, dp: &Datapath, p: &GoldenParams) -> anyhow::Result<
             name: name.to_string(),
             format: fmt.to_string(),
             digits: fmt.hex_digits(),
-            per: if *sig == Signal::N { "pixel" } else { "span" }.into(),
+            per: if sig.per_pixel() { "pixel" } else { "span" }.into(),
             words_each: sig.per(),
             words: words[k].len(),
             sha256: sha256_hex(text.as_bytes()),

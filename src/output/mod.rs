@@ -4,6 +4,7 @@
 //! (header from the field names) or JSON (an array of objects with the same fields).
 
 mod csv;
+pub mod flags;
 mod json;
 mod table;
 

@@ -278,6 +278,6 @@ mod tests {
         assert_eq!(pts.len(), 8);
         assert_eq!(pts[0].label, "frac=10 W.frac=20 h=exact");
         assert_eq!(pts[7].label, "frac=11 W.frac=21 h=cheb2");
-        assert_eq!(pts[3].cfg.formats.w.frac(), 21);
+        assert_eq!(pts[3].cfg.formats[RegId::W].frac(), 21);
     }
 }

@@ -39,7 +39,7 @@
 //! linear analysis; the measured overflow count says what happened).
 
 use crate::paper::errors_up_to;
-use rtl_model::config::{DatapathConfig, HMethod, IterMethod};
+use rtl_model::config::{DatapathConfig, HMethod, IterMethod, RegId};
 use rtl_model::fixed_point::{Format, Rounding};
 
 /// The float algorithm's ranges and error over span angles up to ψmax.
@@ -106,12 +106,14 @@ pub fn bound_err_vec(
     let f = &cfg.formats;
     let rnd = cfg.rounding;
     let mut ok = true;
-    let e_in = eps(f.input, FROM_F64, Rounding::Even);
-    ok &= fits(f.input, 1.0 + e_in, false);
-    let e_r = 2.0 * 3f64.sqrt() * e_in + 3.0 * e_in * e_in + eps(f.r, 2 * f.input.frac(), rnd);
-    ok &= fits(f.r, 1.0 + e_r, false);
-    let e_s = 2.0 * e_in + eps(f.s, f.input.frac(), rnd);
-    ok &= fits(f.s, 2.0 + e_s, false);
+    let e_in = eps(f[RegId::In], FROM_F64, Rounding::Even);
+    ok &= fits(f[RegId::In], 1.0 + e_in, false);
+    let e_r = 2.0 * 3f64.sqrt() * e_in
+        + 3.0 * e_in * e_in
+        + eps(f[RegId::R], 2 * f[RegId::In].frac(), rnd);
+    ok &= fits(f[RegId::R], 1.0 + e_r, false);
+    let e_s = 2.0 * e_in + eps(f[RegId::S], f[RegId::In].frac(), rnd);
+    ok &= fits(f[RegId::S], 2.0 + e_s, false);
 
     let e_h = match cfg.h.coefficients() {
         None => {
@@ -120,61 +122,75 @@ pub fn bound_err_vec(
                 return f64::INFINITY;
             }
             let slope = (2.0 * (1.0 + r_lo)).powf(-1.5);
-            let e = slope * e_r + eps(f.h, FROM_F64, rnd) + 1e-15;
-            ok &= fits(f.h, (2.0 * (1.0 + r_lo)).powf(-0.5) + e, true);
+            let e = slope * e_r + eps(f[RegId::H], FROM_F64, rnd) + 1e-15;
+            ok &= fits(f[RegId::H], (2.0 * (1.0 + r_lo)).powf(-0.5) + e, true);
             e
         }
         Some(c) => {
-            let e_c = eps(f.coef, FROM_F64, Rounding::Even);
-            ok &= c.iter().all(|&x| fits(f.coef, x.abs() + e_c, false));
+            let e_c = eps(f[RegId::Coef], FROM_F64, Rounding::Even);
+            ok &= c
+                .iter()
+                .all(|&x| fits(f[RegId::Coef], x.abs() + e_c, false));
             let n = c.len() - 1;
-            let (mut acc, mut e_acc, mut fr_acc) = (c[n].abs(), e_c, f.coef.frac());
+            let (mut acc, mut e_acc, mut fr_acc) = (c[n].abs(), e_c, f[RegId::Coef].frac());
             for j in 0..n {
-                let src = (fr_acc + f.r.frac()).max(f.coef.frac());
-                let e = acc * e_r + e_acc + e_acc * e_r + e_c + eps(f.h, src, rnd);
+                let src = (fr_acc + f[RegId::R].frac()).max(f[RegId::Coef].frac());
+                let e = acc * e_r + e_acc + e_acc * e_r + e_c + eps(f[RegId::H], src, rnd);
                 acc += c[n - 1 - j].abs();
-                ok &= fits(f.h, acc + e, false);
+                ok &= fits(f[RegId::H], acc + e, false);
                 e_acc = e;
-                fr_acc = f.h.frac();
+                fr_acc = f[RegId::H].frac();
             }
             e_acc
         }
     };
 
     let e_k = 4.0 * e_h;
-    let src_g = (f.h.frac() - 2).max(0) + f.s.frac();
-    let e_g = env.k_max * e_s + 2.0 * e_k + e_k * e_s + eps(f.g, src_g, rnd);
-    ok &= fits(f.g, env.g_max + e_g, false);
+    let src_g = (f[RegId::H].frac() - 2).max(0) + f[RegId::S].frac();
+    let e_g = env.k_max * e_s + 2.0 * e_k + e_k * e_s + eps(f[RegId::G], src_g, rnd);
+    ok &= fits(f[RegId::G], env.g_max + e_g, false);
     let p_max = env.chord_max + env.g_max;
-    let e_p = 2.0 * e_in + e_g + eps(f.p, f.input.frac().max(f.g.frac()), rnd);
-    ok &= fits(f.p, p_max + e_p, false);
-    let e_q = e_in + eps(f.q, f.input.frac(), rnd);
-    ok &= fits(f.q, 1.0 + e_q, false);
-    let e_dt = eps(f.dt, FROM_F64, rnd);
+    let e_p = 2.0 * e_in
+        + e_g
+        + eps(
+            f[RegId::P],
+            f[RegId::In].frac().max(f[RegId::G].frac()),
+            rnd,
+        );
+    ok &= fits(f[RegId::P], p_max + e_p, false);
+    let e_q = e_in + eps(f[RegId::Q], f[RegId::In].frac(), rnd);
+    ok &= fits(f[RegId::Q], 1.0 + e_q, false);
+    let e_dt = eps(f[RegId::Dt], FROM_F64, rnd);
     if max_len >= 2 {
-        ok &= fits(f.dt, 1.0 + e_dt, true);
+        ok &= fits(f[RegId::Dt], 1.0 + e_dt, true);
     }
 
-    let mut worst = e_q + eps(f.n, f.q.frac(), rnd); // a span of one pixel
+    let mut worst = e_q + eps(f[RegId::N], f[RegId::Q].frac(), rnd); // a span of one pixel
     for len in 2..=max_len.max(2) {
         let delta = 1.0 / (len - 1) as f64;
         let k = (len - 1) as f64;
         let e_gd = env.g_max * e_dt + e_g * delta + e_g * e_dt;
-        let src_w = (f.g.frac() + f.dt.frac()).max(f.p.frac()) + f.dt.frac();
+        let src_w = (f[RegId::G].frac() + f[RegId::Dt].frac()).max(f[RegId::P].frac())
+            + f[RegId::Dt].frac();
         let e_w0 = (e_gd + e_p) * (delta + e_dt)
             + (env.g_max * delta + p_max) * e_dt
-            + eps(f.w, src_w, rnd);
-        let src_d = f.g.frac() + 2 * f.dt.frac() - 1;
-        let e_d = 2.0 * (e_gd * (delta + e_dt) + env.g_max * delta * e_dt) + eps(f.d, src_d, rnd);
+            + eps(f[RegId::W], src_w, rnd);
+        let src_d = f[RegId::G].frac() + 2 * f[RegId::Dt].frac() - 1;
+        let e_d =
+            2.0 * (e_gd * (delta + e_dt) + env.g_max * delta * e_dt) + eps(f[RegId::D], src_d, rnd);
         // W0 and D are computed under either iteration method, so either may overflow.
-        ok &= fits(f.w, (env.chord_max + env.g_max) * delta + e_w0, false);
-        ok &= fits(f.d, 2.0 * env.g_max * delta * delta + e_d, false);
+        ok &= fits(
+            f[RegId::W],
+            (env.chord_max + env.g_max) * delta + e_w0,
+            false,
+        );
+        ok &= fits(f[RegId::D], 2.0 * env.g_max * delta * delta + e_d, false);
         let e_n = match cfg.iter {
             IterMethod::Fdiff => {
-                let e_wd = eps(f.w, f.w.frac().max(f.d.frac()), rnd);
-                let e_nw = eps(f.n, f.n.frac().max(f.w.frac()), rnd);
+                let e_wd = eps(f[RegId::W], f[RegId::W].frac().max(f[RegId::D].frac()), rnd);
+                let e_nw = eps(f[RegId::N], f[RegId::N].frac().max(f[RegId::W].frac()), rnd);
                 let e_n = e_q
-                    + eps(f.n, f.q.frac(), rnd)
+                    + eps(f[RegId::N], f[RegId::Q].frac(), rnd)
                     + k * e_w0
                     + k * (k - 1.0) / 2.0 * (e_d + e_wd)
                     + k * e_nw;
@@ -182,25 +198,33 @@ pub fn bound_err_vec(
                 // update (j = len − 1, after the last pixel) reaches t = 1 + δ/2.
                 let w_max =
                     (env.chord_max + env.g_max * (1.0 + delta)) * delta + e_w0 + k * (e_d + e_wd);
-                ok &= fits(f.w, w_max, false);
+                ok &= fits(f[RegId::W], w_max, false);
                 e_n
             }
             IterMethod::Horner => {
-                let e_t = k * e_dt + eps(f.t, f.dt.frac(), rnd);
-                ok &= fits(f.t, 1.0 + e_t, true);
+                let e_t = k * e_dt + eps(f[RegId::T], f[RegId::Dt].frac(), rnd);
+                ok &= fits(f[RegId::T], 1.0 + e_t, true);
                 let e_a = env.g_max * e_t
                     + e_g * (1.0 + e_t)
                     + e_p
-                    + eps(f.a, (f.g.frac() + f.t.frac()).max(f.p.frac()), rnd);
+                    + eps(
+                        f[RegId::A],
+                        (f[RegId::G].frac() + f[RegId::T].frac()).max(f[RegId::P].frac()),
+                        rnd,
+                    );
                 let a_max = env.g_max + p_max;
-                ok &= fits(f.a, a_max + e_a, false);
+                ok &= fits(f[RegId::A], a_max + e_a, false);
                 a_max * e_t
                     + e_a * (1.0 + e_t)
                     + e_q
-                    + eps(f.n, (f.a.frac() + f.t.frac()).max(f.q.frac()), rnd)
+                    + eps(
+                        f[RegId::N],
+                        (f[RegId::A].frac() + f[RegId::T].frac()).max(f[RegId::Q].frac()),
+                        rnd,
+                    )
             }
         };
-        ok &= fits(f.n, env.n_max + e_n, false);
+        ok &= fits(f[RegId::N], env.n_max + e_n, false);
         worst = worst.max(e_n);
     }
     if !ok {

@@ -12,32 +12,32 @@
 //!
 //! The setup stage's arithmetic is shared over a whole span and is not counted.
 
-use rtl_model::config::{DatapathConfig, IterMethod};
+use rtl_model::config::{DatapathConfig, IterMethod, RegId};
 
 pub fn cost_bits(cfg: &DatapathConfig) -> u64 {
-    let f = &cfg.formats;
-    let w = |fmt: rtl_model::fixed_point::Format| fmt.width() as u64;
+    use RegId::*;
+    let w = |r: RegId| cfg.formats[r].width() as u64;
     let coef_words = cfg.h.coefficients().map_or(0, |c| c.len() as u64);
     let counter = cfg.counter_bits() as u64;
-    let common = 6 * w(f.input)
-        + w(f.r)
-        + w(f.h)
-        + 3 * w(f.s)
-        + 3 * (w(f.g) + w(f.p) + w(f.q))
-        + w(f.dt)
+    let common = 6 * w(In)
+        + w(R)
+        + w(H)
+        + 3 * w(S)
+        + 3 * (w(G) + w(P) + w(Q))
+        + w(Dt)
         + counter
-        + coef_words * w(f.coef);
+        + coef_words * w(Coef);
     match cfg.iter {
         IterMethod::Fdiff => {
-            let regs = common + 3 * (w(f.w) + w(f.d)) + 3 * (w(f.w) + w(f.d) + w(f.n));
-            let adders = 3 * w(f.n).max(w(f.w)) + 3 * w(f.w).max(w(f.d));
+            let regs = common + 3 * (w(W) + w(D)) + 3 * (w(W) + w(D) + w(N));
+            let adders = 3 * w(N).max(w(W)) + 3 * w(W).max(w(D));
             regs + adders
         }
         IterMethod::Horner => {
-            let regs = common + 3 * (w(f.g) + w(f.p) + w(f.q)) + w(f.dt) + 3 * w(f.n);
-            let t_mul = counter * w(f.dt);
-            let a_mac = 3 * (w(f.g) * w(f.t) + w(f.p));
-            let n_mac = 3 * (w(f.a) * w(f.t) + w(f.q));
+            let regs = common + 3 * (w(G) + w(P) + w(Q)) + w(Dt) + 3 * w(N);
+            let t_mul = counter * w(Dt);
+            let a_mac = 3 * (w(G) * w(T) + w(P));
+            let n_mac = 3 * (w(A) * w(T) + w(Q));
             regs + t_mul + a_mac + n_mac
         }
     }

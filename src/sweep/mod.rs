@@ -1,5 +1,6 @@
 //! Word-width exploration: many design points over one workload, against slerp.
 
+pub mod answer;
 pub mod axes;
 pub mod bound;
 pub mod cost;

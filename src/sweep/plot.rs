@@ -107,7 +107,7 @@ fn chart<DB: DrawingBackend>(
     }
     let pts = |front: bool| {
         rows.iter()
-            .filter(move |r| (r.pareto == "yes") == front && r.max_err_vec > 0.0)
+            .filter(move |r| r.pareto == front && r.max_err_vec > 0.0)
             .map(|r| (r.cost_bits as f64, r.max_err_vec))
             .collect::<Vec<_>>()
     };

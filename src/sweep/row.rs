@@ -2,8 +2,11 @@
 
 use super::axes::Point;
 use super::evaluate::Stats;
-use rtl_model::config::RegId;
-use serde::Serialize;
+use crate::output::flags::{yes_no, yes_no_blank};
+use rtl_model::config::registers::in_csv_order;
+use rtl_model::config::{Formats, NREG};
+use serde::ser::SerializeStruct;
+use serde::{Serialize, Serializer};
 
 /// The measured and derived results of one design point, before the cross-point marks.
 #[derive(Clone, Debug)]
@@ -15,32 +18,14 @@ pub struct PointResult {
     pub cost_bits: u64,
 }
 
-#[derive(Serialize, Clone, Debug, PartialEq)]
+/// One design point's row. Its `fmt_` columns come from the register table, in its CSV order
+/// ([`in_csv_order`]); the booleans stay typed until the row is serialized.
+#[derive(Clone, Debug, PartialEq)]
 pub struct SweepRow {
     pub config: String,
     pub label: String,
-    #[serde(rename = "fmt_N")]
-    pub fmt_n: String,
-    #[serde(rename = "fmt_W")]
-    pub fmt_w: String,
-    #[serde(rename = "fmt_D")]
-    pub fmt_d: String,
-    #[serde(rename = "fmt_G")]
-    pub fmt_g: String,
-    #[serde(rename = "fmt_P")]
-    pub fmt_p: String,
-    #[serde(rename = "fmt_Q")]
-    pub fmt_q: String,
-    pub fmt_in: String,
-    pub fmt_r: String,
-    pub fmt_h: String,
-    pub fmt_coef: String,
-    #[serde(rename = "fmt_S")]
-    pub fmt_s: String,
-    pub fmt_dt: String,
-    pub fmt_t: String,
-    #[serde(rename = "fmt_A")]
-    pub fmt_a: String,
+    /// Every register's format: the `fmt_<register>` columns.
+    pub formats: Formats,
     pub h: String,
     pub iter: String,
     pub rounding: String,
@@ -63,10 +48,44 @@ pub struct SweepRow {
     /// The analytic bound (CSV `inf`, JSON `null` where a register may overflow).
     pub bound_err_vec: f64,
     pub pixels: u64,
-    /// `yes` on the Pareto front of cost against max_err_vec.
-    pub pareto: String,
-    /// `yes`/`no` against the target; empty without a target.
-    pub meets_target: String,
+    /// On the Pareto front of cost against max_err_vec (`yes`/`no`).
+    pub pareto: bool,
+    /// Against the target (`yes`/`no`); `None` (blank) without a target.
+    pub meets_target: Option<bool>,
+}
+
+/// The columns in order. Written out (not derived) so that the `fmt_` columns are the table's.
+impl Serialize for SweepRow {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut st = s.serialize_struct("SweepRow", 23 + NREG)?;
+        st.serialize_field("config", &self.config)?;
+        st.serialize_field("label", &self.label)?;
+        for reg in in_csv_order() {
+            st.serialize_field(reg.column, &self.formats[reg.id].to_string())?;
+        }
+        st.serialize_field("h", &self.h)?;
+        st.serialize_field("iter", &self.iter)?;
+        st.serialize_field("rounding", &self.rounding)?;
+        st.serialize_field("overflow", &self.overflow)?;
+        st.serialize_field("cost_bits", &self.cost_bits)?;
+        st.serialize_field("max_err_vec", &self.max_err_vec)?;
+        st.serialize_field("mean_err_vec", &self.mean_err_vec)?;
+        st.serialize_field("rms_err_vec", &self.rms_err_vec)?;
+        st.serialize_field("p999_err_vec", &self.p999_err_vec)?;
+        st.serialize_field("max_err_ang_deg", &self.max_err_ang_deg)?;
+        st.serialize_field("max_err_len", &self.max_err_len)?;
+        st.serialize_field("max_err_lsb8", &self.max_err_lsb8)?;
+        st.serialize_field("overflows", &self.overflows)?;
+        st.serialize_field("overflow_regs", &self.overflow_regs)?;
+        st.serialize_field("floor_max_err_vec", &self.floor_max_err_vec)?;
+        st.serialize_field("floor_max_err_ang_deg", &self.floor_max_err_ang_deg)?;
+        st.serialize_field("floor_max_err_lsb8", &self.floor_max_err_lsb8)?;
+        st.serialize_field("bound_err_vec", &self.bound_err_vec)?;
+        st.serialize_field("pixels", &self.pixels)?;
+        st.serialize_field("pareto", yes_no(self.pareto))?;
+        st.serialize_field("meets_target", yes_no_blank(self.meets_target))?;
+        st.end()
+    }
 }
 
 /// What a design point must do to meet the target.
@@ -103,24 +122,10 @@ pub fn rows(results: &[PointResult], target: Option<Target>) -> Vec<SweepRow> {
         .zip(front)
         .map(|(r, on_front)| {
             let c = &r.point.cfg;
-            let f = |reg: RegId| c.formats.get(reg).to_string();
             SweepRow {
                 config: format!("dp{:03}", r.point.index),
                 label: r.point.label.clone(),
-                fmt_n: f(RegId::N),
-                fmt_w: f(RegId::W),
-                fmt_d: f(RegId::D),
-                fmt_g: f(RegId::G),
-                fmt_p: f(RegId::P),
-                fmt_q: f(RegId::Q),
-                fmt_in: f(RegId::In),
-                fmt_r: f(RegId::R),
-                fmt_h: f(RegId::H),
-                fmt_coef: f(RegId::Coef),
-                fmt_s: f(RegId::S),
-                fmt_dt: f(RegId::Dt),
-                fmt_t: f(RegId::T),
-                fmt_a: f(RegId::A),
+                formats: c.formats,
                 h: c.h.to_string(),
                 iter: c.iter.to_string(),
                 rounding: c.rounding.to_string(),
@@ -140,12 +145,8 @@ pub fn rows(results: &[PointResult], target: Option<Target>) -> Vec<SweepRow> {
                 floor_max_err_lsb8: r.floor.max_err_lsb8(),
                 bound_err_vec: r.bound_err_vec,
                 pixels: r.stats.pixels,
-                pareto: if on_front { "yes" } else { "no" }.into(),
-                meets_target: match target {
-                    Some(t) if t.met_by(&r.stats) => "yes".into(),
-                    Some(_) => "no".into(),
-                    None => String::new(),
-                },
+                pareto: on_front,
+                meets_target: target.map(|t| t.met_by(&r.stats)),
             }
         })
         .collect()
@@ -181,8 +182,8 @@ impl<'a> From<&'a SweepRow> for TableRow<'a> {
             floor_max_err_vec: r.floor_max_err_vec,
             bound_err_vec: crate::output::human_f64(r.bound_err_vec),
             overflows: r.overflows,
-            pareto: &r.pareto,
-            meets: &r.meets_target,
+            pareto: yes_no(r.pareto),
+            meets: yes_no_blank(r.meets_target),
         }
     }
 }

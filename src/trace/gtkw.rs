@@ -5,6 +5,8 @@
 
 use super::signals::{len_bits, register_signals, RegSignal, AXES};
 use super::vcd_observer::CLOCK_PERIOD_NS;
+use rtl_model::config::registers::TraceGroup;
+use rtl_model::config::RegId;
 use rtl_model::Datapath;
 use std::fmt::Write;
 
@@ -128,26 +130,31 @@ pub fn savefile(dp: &Datapath, vcd_name: &str, gtkw_name: &str, cycles: u64) -> 
             s.line(&format!("{}[{}:0]", path("control", n), w - 1));
         }
     });
-    for (group, scope, pick) in [
-        ("setup r h dt S", "setup", ""),
-        ("coefficients G P Q", "coefficients", ""),
-        ("difference engine W D", "iteration", "WD"),
-    ] {
-        s.group(group, |s| {
-            for sig in signals.iter().filter(|x| x.scope == scope) {
-                if !pick.is_empty() && !pick.contains(&sig.name[..1]) {
-                    continue;
-                }
+    // One group per trace group of the register table, titled by its registers; the output
+    // is drawn as analog curves against slerp below.
+    for group in TraceGroup::ALL
+        .into_iter()
+        .filter(|g| *g != TraceGroup::Output)
+    {
+        let members: Vec<&RegSignal> = signals.iter().filter(|x| x.group == group).collect();
+        let mut regs: Vec<RegId> = members.iter().map(|m| m.reg).collect();
+        regs.dedup();
+        let mut title = group.title().to_string();
+        for reg in regs {
+            title = format!("{title} {reg}");
+        }
+        s.group(&title, |s| {
+            for sig in &members {
                 s.fixed(&vector(sig), sig.format.is_signed(), sig.format.frac(), 0);
             }
         });
     }
     s.group("output N (analog) against slerp", |s| {
-        for (c, axis) in AXES.iter().enumerate() {
-            let sig = signals
-                .iter()
-                .find(|x| x.name == format!("N_{axis}"))
-                .expect("N is traced");
+        for (c, sig) in signals
+            .iter()
+            .filter(|x| x.group == TraceGroup::Output)
+            .enumerate()
+        {
             s.fixed(
                 &vector(sig),
                 sig.format.is_signed(),

@@ -1,64 +1,23 @@
 //! The trace's signal list: which register each VCD variable shows, its scope, and its format.
+//! It iterates the register table: every register with a trace group, in listing order.
 
+use rtl_model::config::registers::{in_listing_order, Bank, TraceGroup};
 use rtl_model::config::RegId;
 use rtl_model::datapath::Regs;
 use rtl_model::fixed_point::Format;
 use rtl_model::Datapath;
 
-/// Where a traced vector's value comes from.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Source {
-    R,
-    H,
-    Dt,
-    S(usize),
-    G(usize),
-    P(usize),
-    Q(usize),
-    W(usize),
-    D(usize),
-    N(usize),
-}
+pub use rtl_model::config::registers::AXES;
 
-impl Source {
-    /// The raw value of this register after an edge.
-    pub fn raw(self, r: &Regs) -> i128 {
-        match self {
-            Source::R => r.setup.r,
-            Source::H => r.setup.h,
-            Source::Dt => r.setup.dt,
-            Source::S(c) => r.setup.s[c],
-            Source::G(c) => r.setup.g[c],
-            Source::P(c) => r.setup.p[c],
-            Source::Q(c) => r.setup.q[c],
-            Source::W(c) => r.iter.w[c],
-            Source::D(c) => r.iter.d[c],
-            Source::N(c) => r.iter.n[c],
-        }
-    }
-
-    pub fn reg(self) -> RegId {
-        match self {
-            Source::R => RegId::R,
-            Source::H => RegId::H,
-            Source::Dt => RegId::Dt,
-            Source::S(_) => RegId::S,
-            Source::G(_) => RegId::G,
-            Source::P(_) => RegId::P,
-            Source::Q(_) => RegId::Q,
-            Source::W(_) => RegId::W,
-            Source::D(_) => RegId::D,
-            Source::N(_) => RegId::N,
-        }
-    }
-}
-
-/// A fixed-point register in the trace.
+/// A fixed-point register (one component of it) in the trace.
 #[derive(Clone, Debug)]
 pub struct RegSignal {
+    pub group: TraceGroup,
     pub scope: &'static str,
     pub name: String,
-    pub source: Source,
+    pub reg: RegId,
+    /// 0 for a scalar; 0, 1, 2 for x, y, z.
+    pub component: usize,
     pub format: Format,
 }
 
@@ -68,45 +27,34 @@ impl RegSignal {
         let f = self.format.frac();
         (self.format.width() as i32 - f - 1, -f)
     }
+
+    /// The raw value of this register after an edge, from its group's bank.
+    pub fn raw(&self, r: &Regs) -> i128 {
+        let words = match self.group.bank() {
+            Bank::Setup => r.setup.words(self.reg),
+            Bank::Iteration => r.iter.words(self.reg),
+        };
+        words.expect("a traced register is stored in its group's bank")[self.component]
+    }
 }
 
-pub const AXES: [&str; 3] = ["x", "y", "z"];
-
-/// Every datapath register, grouped by stage: setup (r, h, dt, S), coefficients (the shadow
-/// bank's G, P, Q), iteration (W, D, N).
+/// Every traced register, by trace group (setup: r, h, dt, S; coefficients: the shadow
+/// bank's G, P, Q; difference engine: W, D; output: N), each group in listing order.
 pub fn register_signals(dp: &Datapath) -> Vec<RegSignal> {
+    let regs = in_listing_order();
     let mut v = Vec::new();
-    let mut add = |scope, name: String, source: Source| {
-        let format = dp.format(source.reg());
-        v.push(RegSignal {
-            scope,
-            name,
-            source,
-            format,
-        });
-    };
-    add("setup", "r".into(), Source::R);
-    add("setup", "h".into(), Source::H);
-    add("setup", "dt".into(), Source::Dt);
-    for (c, axis) in AXES.iter().enumerate() {
-        add("setup", format!("S_{axis}"), Source::S(c));
-    }
-    for (p, f) in [
-        ("G", Source::G as fn(usize) -> Source),
-        ("P", Source::P),
-        ("Q", Source::Q),
-    ] {
-        for (c, axis) in AXES.iter().enumerate() {
-            add("coefficients", format!("{p}_{axis}"), f(c));
-        }
-    }
-    for (p, f) in [
-        ("W", Source::W as fn(usize) -> Source),
-        ("D", Source::D),
-        ("N", Source::N),
-    ] {
-        for (c, axis) in AXES.iter().enumerate() {
-            add("iteration", format!("{p}_{axis}"), f(c));
+    for group in TraceGroup::ALL {
+        for r in regs.iter().filter(|r| r.trace == Some(group)) {
+            for (component, name) in r.component_names(r.name).into_iter().enumerate() {
+                v.push(RegSignal {
+                    group,
+                    scope: group.scope(),
+                    name,
+                    reg: r.id,
+                    component,
+                    format: dp.format(r.id),
+                });
+            }
         }
     }
     v

@@ -101,7 +101,9 @@ impl<'a, W: Write> VcdObserver<'a, W> {
         w.upscope()?;
         let mut regs = Vec::new();
         let signals = register_signals(dp);
-        for scope in ["setup", "coefficients", "iteration"] {
+        let mut scopes: Vec<&str> = signals.iter().map(|s| s.scope).collect();
+        scopes.dedup();
+        for scope in scopes {
             w.add_module(scope)?;
             for s in signals.iter().filter(|s| s.scope == scope) {
                 let (msb, lsb) = s.range();
@@ -173,8 +175,8 @@ impl<'a, W: Write> VcdObserver<'a, W> {
         ] {
             put_bits(out, b, 0)?;
         }
-        for (_, b) in &mut self.regs {
-            put_bits(out, b, 0)?;
+        for (s, b) in &mut self.regs {
+            put_bits(out, b, s.format.bit_pattern(s.reg.reg().reset))?;
         }
         for r in self
             .refs
@@ -205,7 +207,7 @@ impl<'a, W: Write> VcdObserver<'a, W> {
         put_bits(out, &mut self.len, r.iter.len as u128)?;
         put_bits(out, &mut self.span, r.iter.span as u128)?;
         for (s, b) in &mut self.regs {
-            let raw = s.source.raw(r);
+            let raw = s.raw(r);
             put_bits(out, b, s.format.bit_pattern(raw))?;
         }
         if r.out_valid {

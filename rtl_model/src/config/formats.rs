@@ -1,37 +1,18 @@
 //! One format per register, and the `--frac F` shorthand that sizes them all.
 
-use super::{ConfigError, RegId};
+use super::registers::{Guard, RegId, NAMES, NREG, REGISTERS};
+use super::ConfigError;
 use crate::fixed_point::Format;
-use serde::{Deserialize, Serialize};
+use serde::de::{self, MapAccess, Visitor};
+use serde::ser::SerializeStruct;
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
+use std::fmt;
+use std::ops::{Index, IndexMut};
 
-/// The format of every register. In TOML, a `[formats]` table keyed by register name.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Formats {
-    #[serde(rename = "in")]
-    pub input: Format,
-    pub r: Format,
-    pub h: Format,
-    pub coef: Format,
-    #[serde(rename = "S")]
-    pub s: Format,
-    #[serde(rename = "G")]
-    pub g: Format,
-    #[serde(rename = "P")]
-    pub p: Format,
-    #[serde(rename = "Q")]
-    pub q: Format,
-    pub dt: Format,
-    #[serde(rename = "W")]
-    pub w: Format,
-    #[serde(rename = "D")]
-    pub d: Format,
-    #[serde(rename = "N")]
-    pub n: Format,
-    pub t: Format,
-    #[serde(rename = "A")]
-    pub a: Format,
-}
+/// The format of every register, indexed by [`RegId`]. In TOML, a `[formats]` table keyed by
+/// register name, in table order; every register must be given.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Formats([Format; NREG]);
 
 /// Extra fraction bits W needs over N for spans up to `max_len`: ceil(log2(max_len - 1)), since
 /// an error in W0 grows with k (SPEC §4). D needs twice as many (its error grows with k²).
@@ -40,69 +21,41 @@ pub fn auto_guard_w(max_len: u32) -> u32 {
     32 - (steps - 1).leading_zeros()
 }
 
+impl Index<RegId> for Formats {
+    type Output = Format;
+    fn index(&self, r: RegId) -> &Format {
+        &self.0[r.index()]
+    }
+}
+
+impl IndexMut<RegId> for Formats {
+    fn index_mut(&mut self, r: RegId) -> &mut Format {
+        &mut self.0[r.index()]
+    }
+}
+
 impl Formats {
     pub fn get(&self, r: RegId) -> Format {
-        *self.slot(r)
+        self[r]
     }
 
     pub fn set(&mut self, r: RegId, f: Format) {
-        *self.slot_mut(r) = f;
+        self[r] = f;
     }
 
-    fn slot(&self, r: RegId) -> &Format {
-        match r {
-            RegId::In => &self.input,
-            RegId::R => &self.r,
-            RegId::H => &self.h,
-            RegId::Coef => &self.coef,
-            RegId::S => &self.s,
-            RegId::G => &self.g,
-            RegId::P => &self.p,
-            RegId::Q => &self.q,
-            RegId::Dt => &self.dt,
-            RegId::W => &self.w,
-            RegId::D => &self.d,
-            RegId::N => &self.n,
-            RegId::T => &self.t,
-            RegId::A => &self.a,
-        }
+    /// Every register's format, in table order.
+    pub fn all(&self) -> &[Format; NREG] {
+        &self.0
     }
 
-    fn slot_mut(&mut self, r: RegId) -> &mut Format {
-        match r {
-            RegId::In => &mut self.input,
-            RegId::R => &mut self.r,
-            RegId::H => &mut self.h,
-            RegId::Coef => &mut self.coef,
-            RegId::S => &mut self.s,
-            RegId::G => &mut self.g,
-            RegId::P => &mut self.p,
-            RegId::Q => &mut self.q,
-            RegId::Dt => &mut self.dt,
-            RegId::W => &mut self.w,
-            RegId::D => &mut self.d,
-            RegId::N => &mut self.n,
-            RegId::T => &mut self.t,
-            RegId::A => &mut self.a,
-        }
-    }
-
-    /// The `--frac F` shorthand: every register gets `F` fraction bits and the integer bits its
-    /// value range needs (SPEC §4, with ψ up to 90° and some margin beyond); W and N get
+    /// The `--frac F` shorthand: every register gets `F` fraction bits and the integer bits
+    /// its value range needs ([`super::registers::FracRule`] in the register table); W and N get
     /// `guard_w` extra fraction bits and D gets `guard_d` (default: [`auto_guard_w`] and twice
     /// that). N is the accumulator of W, so it carries W's fraction bits: N += W is then exact
     /// but for overflow, which is what makes forward differencing converge.
     ///
-    /// | register | format | range |
-    /// |---|---|---|
-    /// | in, r, h, Q | s(F+2)fF | [-2, 2) (h is signed: Horner's partial sums are negative) |
-    /// | dt, t | u(F+1)fF | [0, 2) |
-    /// | coef | s(F+1)fF | [-1, 1) |
-    /// | S, G, P | s(F+3)fF | [-4, 4) |
-    /// | A | s(F+4)fF | [-8, 8) |
-    /// | W | s(F+gw+3)f(F+gw) | [-4, 4) |
-    /// | D | s(F+gd+3)f(F+gd) | [-4, 4) |
-    /// | N | s(F+gw+2)f(F+gw) | [-2, 2) |
+    /// With F = 14 and max_len 256: in, r, h s16f14; coef s15f14; S, G, P s17f14; Q s16f14;
+    /// dt, t u15f14; A s18f14; W s25f22; D s33f30; N s24f22.
     pub fn from_frac(
         frac: u32,
         guard_w: Option<u32>,
@@ -114,30 +67,64 @@ impl Formats {
         }
         let gw = guard_w.unwrap_or_else(|| auto_guard_w(max_len));
         let gd = guard_d.unwrap_or(2 * gw);
-        let f = frac as i32;
-        let mk = |reg: RegId, signed: bool, int_bits: i32, extra: u32| {
-            let fr = f + extra as i32;
-            Format::new(signed, (fr + int_bits) as u32, fr).map_err(|e| ConfigError::Format {
-                reg: reg.name().to_string(),
-                source: e,
-            })
-        };
-        Ok(Formats {
-            input: mk(RegId::In, true, 2, 0)?,
-            r: mk(RegId::R, true, 2, 0)?,
-            h: mk(RegId::H, true, 2, 0)?,
-            coef: mk(RegId::Coef, true, 1, 0)?,
-            s: mk(RegId::S, true, 3, 0)?,
-            g: mk(RegId::G, true, 3, 0)?,
-            p: mk(RegId::P, true, 3, 0)?,
-            q: mk(RegId::Q, true, 2, 0)?,
-            dt: mk(RegId::Dt, false, 1, 0)?,
-            w: mk(RegId::W, true, 3, gw)?,
-            d: mk(RegId::D, true, 3, gd)?,
-            n: mk(RegId::N, true, 2, gw)?,
-            t: mk(RegId::T, false, 1, 0)?,
-            a: mk(RegId::A, true, 4, 0)?,
-        })
+        let mut formats = [Format::unsigned(1, 0); NREG];
+        for (slot, reg) in formats.iter_mut().zip(&REGISTERS) {
+            let rule = reg.frac;
+            let extra = match rule.guard {
+                Guard::None => 0,
+                Guard::W => gw,
+                Guard::D => gd,
+            };
+            let fr = frac as i32 + extra as i32;
+            *slot = Format::new(rule.signed, fr as u32 + rule.int_bits, fr).map_err(|e| {
+                ConfigError::Format {
+                    reg: reg.name.to_string(),
+                    source: e,
+                }
+            })?;
+        }
+        Ok(Formats(formats))
+    }
+}
+
+impl Serialize for Formats {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut st = s.serialize_struct("Formats", NREG)?;
+        for (name, f) in NAMES.iter().zip(&self.0) {
+            st.serialize_field(name, f)?;
+        }
+        st.end()
+    }
+}
+
+impl<'de> Deserialize<'de> for Formats {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Formats, D::Error> {
+        struct FormatsVisitor;
+        impl<'de> Visitor<'de> for FormatsVisitor {
+            type Value = Formats;
+            fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+                f.write_str("a table of register formats")
+            }
+            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Formats, A::Error> {
+                let mut got: [Option<Format>; NREG] = [None; NREG];
+                while let Some(key) = map.next_key::<String>()? {
+                    let i = NAMES
+                        .iter()
+                        .position(|n| *n == key)
+                        .ok_or_else(|| de::Error::unknown_field(&key, &NAMES))?;
+                    if got[i].is_some() {
+                        return Err(de::Error::duplicate_field(NAMES[i]));
+                    }
+                    got[i] = Some(map.next_value()?);
+                }
+                let mut out = [Format::unsigned(1, 0); NREG];
+                for (i, g) in got.into_iter().enumerate() {
+                    out[i] = g.ok_or_else(|| de::Error::missing_field(NAMES[i]))?;
+                }
+                Ok(Formats(out))
+            }
+        }
+        d.deserialize_struct("Formats", &NAMES, FormatsVisitor)
     }
 }
 
@@ -157,14 +144,17 @@ mod tests {
     #[test]
     fn frac_14_gives_the_engineers_formats() {
         let f = Formats::from_frac(14, None, None, 256).unwrap();
-        assert_eq!(f.input.to_string(), "s16f14");
-        assert_eq!(f.w.to_string(), "s25f22");
-        assert_eq!(f.d.to_string(), "s33f30");
-        assert_eq!(f.n.to_string(), "s24f22");
+        let all: Vec<String> = f.all().iter().map(|x| x.to_string()).collect();
+        assert_eq!(
+            all.join(" "),
+            "s16f14 s16f14 s16f14 s15f14 s17f14 s17f14 s17f14 s16f14 u15f14 s25f22 s33f30 \
+             s24f22 u15f14 s18f14"
+        );
         for r in RegId::ALL {
             let mut g = f;
             g.set(r, "u3f1".parse().unwrap());
             assert_eq!(g.get(r).to_string(), "u3f1");
+            assert_eq!(g[r], g.get(r));
         }
     }
 
@@ -173,5 +163,27 @@ mod tests {
         let e = Formats::from_frac(50, None, None, 256).unwrap_err();
         assert!(e.to_string().contains("register D"), "{e}");
         assert!(Formats::from_frac(0, None, None, 256).is_err());
+    }
+
+    #[test]
+    fn toml_keys_are_the_register_names_and_all_are_required() {
+        #[derive(Serialize, Deserialize)]
+        struct Doc {
+            formats: Formats,
+        }
+        let f = Formats::from_frac(14, None, None, 256).unwrap();
+        let text = toml::to_string(&Doc { formats: f }).unwrap();
+        assert!(
+            text.starts_with("[formats]\nin = \"s16f14\"\nr = \"s16f14\"\n"),
+            "{text}"
+        );
+        assert!(text.contains("\nW = \"s25f22\"\n"), "{text}");
+        let back: Doc = toml::from_str(&text).unwrap();
+        assert_eq!(back.formats, f);
+        let missing = text.replace("W = \"s25f22\"\n", "");
+        let e = toml::from_str::<Doc>(&missing).err().unwrap().to_string();
+        assert!(e.contains("missing field `W`"), "{e}");
+        let twice = text.replace("W = \"s25f22\"\n", "W = \"s25f22\"\nW = \"s25f22\"\n");
+        assert!(toml::from_str::<Doc>(&twice).is_err());
     }
 }

@@ -1,16 +1,19 @@
 //! The design point: a format per register, the modes, the h and iteration methods, and the
-//! maximum span length. Loads from and saves to TOML.
+//! maximum span length. Loads from and saves to TOML. The registers themselves are declared
+//! once, in [`registers`].
 
 mod formats;
 mod h_method;
 mod iter_method;
 mod reg;
+pub mod registers;
 mod widths;
 
 pub use formats::{auto_guard_w, Formats};
 pub use h_method::{HMethod, HMethodError, CHEB2, CHEB3};
 pub use iter_method::{IterMethod, UnknownIterMethod};
-pub use reg::{RegId, UnknownRegister, NREG};
+pub use reg::UnknownRegister;
+pub use registers::{RegId, Register, NREG, REGISTERS};
 
 use crate::fixed_point::{FormatError, OverflowMode, Rounding};
 use serde::{Deserialize, Serialize};

@@ -4,7 +4,7 @@
 //! a product needs the sum of its operands' magnitude bits, a sum one bit more than its larger
 //! aligned operand.
 
-use super::{ConfigError, DatapathConfig, IterMethod};
+use super::{ConfigError, DatapathConfig, IterMethod, RegId};
 use crate::fixed_point::Format;
 
 #[derive(Clone, Copy)]
@@ -51,14 +51,14 @@ fn fits(op: &'static str, b: Bits) -> Result<Bits, ConfigError> {
 pub fn check(cfg: &DatapathConfig) -> Result<(), ConfigError> {
     let f = &cfg.formats;
     let (inp, r, h, coef, s, g, p, dt) = (
-        of(f.input),
-        of(f.r),
-        of(f.h),
-        of(f.coef),
-        of(f.s),
-        of(f.g),
-        of(f.p),
-        of(f.dt),
+        of(f[RegId::In]),
+        of(f[RegId::R]),
+        of(f[RegId::H]),
+        of(f[RegId::Coef]),
+        of(f[RegId::S]),
+        of(f[RegId::G]),
+        of(f[RegId::P]),
+        of(f[RegId::Dt]),
     );
     let prod = fits("r = Nl·Np", mul(inp, inp))?;
     fits("r = Nl·Np", add(add(prod, prod), prod))?;
@@ -79,8 +79,8 @@ pub fn check(cfg: &DatapathConfig) -> Result<(), ConfigError> {
     fits("D = 2·G·dt·dt", mul(gdt, dt))?;
     match cfg.iter {
         IterMethod::Fdiff => {
-            fits("N + W", add(of(f.n), of(f.w)))?;
-            fits("W + D", add(of(f.w), of(f.d)))?;
+            fits("N + W", add(of(f[RegId::N]), of(f[RegId::W])))?;
+            fits("W + D", add(of(f[RegId::W]), of(f[RegId::D])))?;
         }
         IterMethod::Horner => {
             let counter = Bits {
@@ -88,8 +88,11 @@ pub fn check(cfg: &DatapathConfig) -> Result<(), ConfigError> {
                 frac: 0,
             };
             fits("t = i·dt", mul(counter, dt))?;
-            fits("A = G·t + P", add(mul(g, of(f.t)), p))?;
-            fits("N = A·t + Q", add(mul(of(f.a), of(f.t)), of(f.q)))?;
+            fits("A = G·t + P", add(mul(g, of(f[RegId::T])), p))?;
+            fits(
+                "N = A·t + Q",
+                add(mul(of(f[RegId::A]), of(f[RegId::T])), of(f[RegId::Q])),
+            )?;
         }
     }
     Ok(())

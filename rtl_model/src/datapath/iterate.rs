@@ -120,7 +120,8 @@ impl Datapath {
     /// Whether both adders are accumulators in the sense of `Adder::accumulate_shift`.
     fn fdiff_accumulates(&self) -> bool {
         let f = &self.config().formats;
-        self.add_nw.accumulate_shift(f.n).is_some() && self.add_wd.accumulate_shift(f.w).is_some()
+        self.add_nw.accumulate_shift(f[RegId::N]).is_some()
+            && self.add_wd.accumulate_shift(f[RegId::W]).is_some()
     }
 
     /// The fdiff loop as two accumulations, for trunc and nearest rounding: D is brought to
@@ -131,8 +132,8 @@ impl Datapath {
     fn fdiff_accumulate(&self, it: &mut IterRegs, steps: u32, mut emit: impl FnMut(&Vec3Raw)) {
         let f = &self.config().formats;
         let (add_nw, add_wd) = (self.add_nw, self.add_wd);
-        let kn = add_nw.accumulate_shift(f.n).expect("checked");
-        let kw = add_wd.accumulate_shift(f.w).expect("checked");
+        let kn = add_nw.accumulate_shift(f[RegId::N]).expect("checked");
+        let kw = add_wd.accumulate_shift(f[RegId::W]).expect("checked");
         let ((nmin, nmax), (wmin, wmax)) = (add_nw.range(), add_wd.range());
         let mut n = it.n.map(|x| x as i64);
         let mut w = it.w.map(|x| x as i64);

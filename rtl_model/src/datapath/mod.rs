@@ -124,14 +124,11 @@ const CHECKED: &str = "exact intermediate exceeds 128 bits despite the design-po
 impl Datapath {
     pub fn new(cfg: DatapathConfig) -> Result<Datapath, ConfigError> {
         cfg.validate()?;
-        let mut fmt = [cfg.formats.input; NREG];
-        for r in RegId::ALL {
-            fmt[r.index()] = cfg.formats.get(r);
-        }
+        let fmt = *cfg.formats.all();
         let mut coef = Vec::new();
         let mut coef_overflows = 0;
         for &c in cfg.h.coefficients().unwrap_or(&[]) {
-            let (x, o) = Fx::from_f64(c, cfg.formats.coef, cfg.overflow)
+            let (x, o) = Fx::from_f64(c, cfg.formats[RegId::Coef], cfg.overflow)
                 .expect("coefficients are finite (checked when parsed)");
             coef.push(x.raw());
             coef_overflows += o as u32;
@@ -140,8 +137,9 @@ impl Datapath {
         schedule.extend((0..cfg.h.steps()).map(SetupStep::H));
         schedule.extend([SetupStep::G, SetupStep::PQ, SetupStep::Diff]);
         let f = &cfg.formats;
-        let add_nw = adder::Adder::new(f.n, f.w, f.n, cfg.rounding, cfg.overflow);
-        let add_wd = adder::Adder::new(f.w, f.d, f.w, cfg.rounding, cfg.overflow);
+        let (n, w, d) = (f[RegId::N], f[RegId::W], f[RegId::D]);
+        let add_nw = adder::Adder::new(n, w, n, cfg.rounding, cfg.overflow);
+        let add_wd = adder::Adder::new(w, d, w, cfg.rounding, cfg.overflow);
         Ok(Datapath {
             add_nw,
             add_wd,

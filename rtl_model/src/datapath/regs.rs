@@ -2,6 +2,8 @@
 
 use super::overflow::SpanOverflow;
 use super::span::{SpanInput, Vec3Raw};
+use crate::config::RegId;
+use std::slice::from_ref;
 
 /// The setup stage's registers. They are also the shadow coefficient bank: when setup is done
 /// they hold the next span's G, P, Q, Δt, W0 and D until the iteration stage loads them.
@@ -42,8 +44,25 @@ impl SetupRegs {
         self.len = input.len;
         self.ovf = SpanOverflow::default();
         for _ in 0..input.in_overflows {
-            self.ovf.record(crate::config::RegId::In, 0);
+            self.ovf.record(RegId::In, 0);
         }
+    }
+
+    /// The words of `reg` in these registers (1, or x y z), or `None` where the setup stage
+    /// holds no such register. W's is W0. This is how golden sets, traces and `span` read them.
+    pub fn words(&self, reg: RegId) -> Option<&[i128]> {
+        Some(match reg {
+            RegId::R => from_ref(&self.r),
+            RegId::H => from_ref(&self.h),
+            RegId::S => &self.s,
+            RegId::Dt => from_ref(&self.dt),
+            RegId::G => &self.g,
+            RegId::P => &self.p,
+            RegId::Q => &self.q,
+            RegId::W => &self.w0,
+            RegId::D => &self.d,
+            RegId::In | RegId::Coef | RegId::N | RegId::T | RegId::A => return None,
+        })
     }
 }
 
@@ -62,6 +81,25 @@ pub struct IterRegs {
     pub d: Vec3Raw,
     pub n: Vec3Raw,
     pub ovf: SpanOverflow,
+}
+
+impl IterRegs {
+    /// The words of `reg` in the iteration stage (1, or x y z), or `None` where it holds no
+    /// such register.
+    pub fn words(&self, reg: RegId) -> Option<&[i128]> {
+        Some(match reg {
+            RegId::G => &self.g,
+            RegId::P => &self.p,
+            RegId::Q => &self.q,
+            RegId::Dt => from_ref(&self.dt),
+            RegId::W => &self.w,
+            RegId::D => &self.d,
+            RegId::N => &self.n,
+            RegId::In | RegId::R | RegId::H | RegId::Coef | RegId::S | RegId::T | RegId::A => {
+                return None
+            }
+        })
+    }
 }
 
 /// The whole machine state after a clock edge.

@@ -1,6 +1,7 @@
 //! One span as the datapath receives it: raw input normals and a length.
 
 use super::Datapath;
+use crate::config::RegId;
 use crate::fixed_point::Fx;
 
 pub type Vec3Raw = [i128; 3];
@@ -46,7 +47,7 @@ impl Datapath {
         len: u64,
     ) -> Result<SpanInput, SpanError> {
         let len = self.check_len(len)?;
-        let fmt = self.config().formats.input;
+        let fmt = self.config().formats[RegId::In];
         let mut overflows = 0u8;
         let mut quant = |v: [f64; 3], what: &'static str| -> Result<Vec3Raw, SpanError> {
             let mut out = [0i128; 3];
@@ -76,7 +77,7 @@ impl Datapath {
         len: u64,
     ) -> Result<SpanInput, SpanError> {
         let len = self.check_len(len)?;
-        let fmt = self.config().formats.input;
+        let fmt = self.config().formats[RegId::In];
         for &raw in nl.iter().chain(np.iter()) {
             if Fx::from_raw(raw, fmt).is_none() {
                 return Err(SpanError::Raw {

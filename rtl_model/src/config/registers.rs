@@ -1,0 +1,446 @@
+//! THE register table: every register of the datapath declared once, with everything the rest
+//! of the project needs to know about it. Formats, `--fmt` names, CSV columns, golden files,
+//! trace signals and savefile groups, the `span` listing and overflow reports all iterate
+//! [`REGISTERS`]; none of them lists registers by hand.
+//!
+//! # Adding a register
+//! 1. Add one row to the `register_table!` invocation below: its [`RegId`] variant, its name,
+//!    and its [`Register`] fields (the variant, [`RegId::ALL`], [`NREG`] and the row come from
+//!    that one entry).
+//! 2. Write its arithmetic: the setup or iteration step that computes it
+//!    (`datapath/setup.rs`, `datapath/iterate.rs`), a field in `SetupRegs` or `IterRegs` if it
+//!    is stored, and that field in `SetupRegs::words` / `IterRegs::words`
+//!    (`datapath/regs.rs`), which is how every consumer reads its value.
+//!
+//! Nothing else: `Formats` gets a slot and a TOML key, `--fmt`/`--vary` accept its name, the
+//! sweep gets its `fmt_` column, and golden sets, traces and `span` show it as its row says.
+//! `tests/register_table.rs` holds every consumer's list against this table, so a consumer that
+//! misses a register fails there.
+//!
+//! # Orders
+//! The table's order is [`RegId`]'s: the order of `[formats]` in TOML, of `--fmt` names in
+//! messages and of overflow reports. Two outputs have kept their own order since before the
+//! table (their bytes are pinned by golden sets, traces and snapshots), and each row places
+//! itself in them: [`Register::listing`] (the datapath's listings: trace signals, golden files,
+//! the setup registers `span` prints) and [`Register::csv`] (the sweep's `fmt_` columns).
+//! Positions leave gaps of 10, so that a new register slots in without renumbering.
+
+use super::{HMethod, IterMethod};
+
+/// One word, or three (x, y, z) computed alike.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Shape {
+    Scalar,
+    Vector,
+}
+
+impl Shape {
+    pub const fn words(self) -> usize {
+        match self {
+            Shape::Scalar => 1,
+            Shape::Vector => 3,
+        }
+    }
+}
+
+/// What a register is in the datapath.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Role {
+    /// Latched from the unit's inputs.
+    Input,
+    /// Computed by the setup stage, once per span.
+    Setup,
+    /// A constant of the design point (the h polynomial's coefficient ROM).
+    Rom,
+    /// The span's coefficients, handed from the setup stage to the iteration stage.
+    Coefficient,
+    /// Updated by the iteration stage on every pixel.
+    Iteration,
+    /// A rounded intermediate of the iteration stage that is not stored.
+    Wire,
+}
+
+/// Which design points use a register's value (elsewhere its format changes nothing).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Uses {
+    Always,
+    /// Only an h method with polynomial coefficients (not `exact`).
+    PolynomialH,
+    /// Only that iteration method.
+    Iter(IterMethod),
+}
+
+impl Uses {
+    pub fn by(self, h: &HMethod, iter: IterMethod) -> bool {
+        match self {
+            Uses::Always => true,
+            Uses::PolynomialH => h.coefficients().is_some(),
+            Uses::Iter(m) => m == iter,
+        }
+    }
+}
+
+/// The guard bits a register gets beyond `--frac F`'s fraction bits.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Guard {
+    None,
+    /// `--guard-w` (W's error grows with k).
+    W,
+    /// `--guard-d` (D's error grows with k²).
+    D,
+}
+
+/// How `--frac F` sizes a register: `F + guard` fraction bits and `int_bits` integer bits
+/// (the sign bit included), from the register's value range (SPEC §4, ψ up to 90° with some
+/// margin beyond).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct FracRule {
+    pub signed: bool,
+    pub int_bits: u32,
+    pub guard: Guard,
+}
+
+const fn s(int_bits: u32, guard: Guard) -> FracRule {
+    FracRule {
+        signed: true,
+        int_bits,
+        guard,
+    }
+}
+
+const fn u(int_bits: u32) -> FracRule {
+    FracRule {
+        signed: false,
+        int_bits,
+        guard: Guard::None,
+    }
+}
+
+/// Which register bank a traced value is read from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Bank {
+    /// The setup registers (the shadow bank).
+    Setup,
+    /// The iteration stage's registers.
+    Iteration,
+}
+
+/// The groups of a trace: each is shown together in the GTKWave savefile, inside a VCD scope.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TraceGroup {
+    Setup,
+    Coefficients,
+    DifferenceEngine,
+    Output,
+}
+
+impl TraceGroup {
+    /// In trace order.
+    pub const ALL: [TraceGroup; 4] = [
+        TraceGroup::Setup,
+        TraceGroup::Coefficients,
+        TraceGroup::DifferenceEngine,
+        TraceGroup::Output,
+    ];
+
+    /// The VCD scope (module) of its signals.
+    pub const fn scope(self) -> &'static str {
+        match self {
+            TraceGroup::Setup => "setup",
+            TraceGroup::Coefficients => "coefficients",
+            TraceGroup::DifferenceEngine | TraceGroup::Output => "iteration",
+        }
+    }
+
+    /// Its title in the savefile.
+    pub const fn title(self) -> &'static str {
+        match self {
+            TraceGroup::Setup => "setup",
+            TraceGroup::Coefficients => "coefficients",
+            TraceGroup::DifferenceEngine => "difference engine",
+            TraceGroup::Output => "output",
+        }
+    }
+
+    /// Where its values are read: the setup registers, or the iteration stage's.
+    pub const fn bank(self) -> Bank {
+        match self {
+            TraceGroup::Setup | TraceGroup::Coefficients => Bank::Setup,
+            TraceGroup::DifferenceEngine | TraceGroup::Output => Bank::Iteration,
+        }
+    }
+}
+
+/// Where a golden set records a register.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Golden {
+    None,
+    /// The span's input words, one file per end normal: `(file, name)` for Nl and for Np.
+    Inputs([(&'static str, &'static str); 2]),
+    /// Its value after the setup stage, per span; `name` is what the value is called there
+    /// (W0 for W). `span` prints the same values.
+    Setup {
+        file: &'static str,
+        name: &'static str,
+    },
+    /// Every value it holds while `out_valid`, per pixel.
+    Pixels(&'static str),
+}
+
+/// One register, as the table declares it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Register {
+    pub id: RegId,
+    /// As in `--fmt`, TOML and reports.
+    pub name: &'static str,
+    /// Its sweep CSV column, `fmt_` + name.
+    pub column: &'static str,
+    pub role: Role,
+    pub shape: Shape,
+    pub uses: Uses,
+    /// Its value after reset.
+    pub reset: i128,
+    /// How `--frac` sizes it.
+    pub frac: FracRule,
+    pub golden: Golden,
+    /// Its group in a trace; `None`: not traced.
+    pub trace: Option<TraceGroup>,
+    /// Its position in the datapath listings (trace signals, golden files, `span`).
+    pub listing: u16,
+    /// Its position among the sweep's `fmt_` columns.
+    pub csv: u16,
+}
+
+impl Register {
+    /// Its signal names: `N_x`, `N_y`, `N_z` for a vector, the name alone for a scalar.
+    pub fn component_names(&self, name: &str) -> Vec<String> {
+        match self.shape {
+            Shape::Scalar => vec![name.to_string()],
+            Shape::Vector => AXES.iter().map(|a| format!("{name}_{a}")).collect(),
+        }
+    }
+}
+
+/// The components of a vector register.
+pub const AXES: [&str; 3] = ["x", "y", "z"];
+
+/// Declares the table: the `RegId` enum, `RegId::ALL`, `NREG` and `REGISTERS`, from one entry
+/// per register (`Variant "name" { fields of Register but id, name and column }`).
+macro_rules! register_table {
+    ($( $(#[$doc:meta])* $id:ident $name:literal { $($field:tt)* } )+) => {
+        /// A register (or register group) that has its own format: the key of [`REGISTERS`].
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+        pub enum RegId {
+            $( $(#[$doc])* $id, )+
+        }
+
+        impl RegId {
+            /// Every register, in table order.
+            pub const ALL: [RegId; NREG] = [$(RegId::$id),+];
+        }
+
+        /// The number of registers.
+        pub const NREG: usize = [$(RegId::$id),+].len();
+
+        /// THE table, in [`RegId`] order: `REGISTERS[r.index()]` is register `r`.
+        pub const REGISTERS: [Register; NREG] = [$(
+            Register {
+                id: RegId::$id,
+                name: $name,
+                column: concat!("fmt_", $name),
+                $($field)*
+            },
+        )+];
+    };
+}
+
+register_table! {
+    /// The input normals Nl and Np (both 3-vectors).
+    In "in" {
+        role: Role::Input, shape: Shape::Vector, uses: Uses::Always, reset: 0,
+        frac: s(2, Guard::None),
+        golden: Golden::Inputs([("nl.hex", "Nl"), ("np.hex", "Np")]),
+        trace: None, listing: 0, csv: 60,
+    }
+    /// r = Nl·Np.
+    R "r" {
+        role: Role::Setup, shape: Shape::Scalar, uses: Uses::Always, reset: 0,
+        frac: s(2, Guard::None),
+        golden: Golden::Setup { file: "r.hex", name: "r" },
+        trace: Some(TraceGroup::Setup), listing: 10, csv: 70,
+    }
+    /// h ≈ 1/sqrt(2(1 + r)) (signed: Horner's partial sums are negative).
+    H "h" {
+        role: Role::Setup, shape: Shape::Scalar, uses: Uses::Always, reset: 0,
+        frac: s(2, Guard::None),
+        golden: Golden::Setup { file: "h.hex", name: "h" },
+        trace: Some(TraceGroup::Setup), listing: 20, csv: 80,
+    }
+    /// The polynomial coefficients of h (a ROM).
+    Coef "coef" {
+        role: Role::Rom, shape: Shape::Scalar, uses: Uses::PolynomialH, reset: 0,
+        frac: s(1, Guard::None),
+        golden: Golden::None,
+        trace: None, listing: 45, csv: 90,
+    }
+    /// S = Nl + Np (3-vector).
+    S "S" {
+        role: Role::Setup, shape: Shape::Vector, uses: Uses::Always, reset: 0,
+        frac: s(3, Guard::None),
+        golden: Golden::None,
+        trace: Some(TraceGroup::Setup), listing: 40, csv: 100,
+    }
+    /// The span's coefficient G (3-vector).
+    G "G" {
+        role: Role::Coefficient, shape: Shape::Vector, uses: Uses::Always, reset: 0,
+        frac: s(3, Guard::None),
+        golden: Golden::Setup { file: "g.hex", name: "G" },
+        trace: Some(TraceGroup::Coefficients), listing: 50, csv: 30,
+    }
+    /// The span's coefficient P (3-vector).
+    P "P" {
+        role: Role::Coefficient, shape: Shape::Vector, uses: Uses::Always, reset: 0,
+        frac: s(3, Guard::None),
+        golden: Golden::Setup { file: "p.hex", name: "P" },
+        trace: Some(TraceGroup::Coefficients), listing: 60, csv: 40,
+    }
+    /// The span's coefficient Q = Nl (3-vector).
+    Q "Q" {
+        role: Role::Coefficient, shape: Shape::Vector, uses: Uses::Always, reset: 0,
+        frac: s(2, Guard::None),
+        golden: Golden::Setup { file: "q.hex", name: "Q" },
+        trace: Some(TraceGroup::Coefficients), listing: 70, csv: 50,
+    }
+    /// Δt = 1/(len - 1) (from a reciprocal ROM).
+    Dt "dt" {
+        role: Role::Setup, shape: Shape::Scalar, uses: Uses::Always, reset: 0,
+        frac: u(1),
+        golden: Golden::Setup { file: "dt.hex", name: "dt" },
+        trace: Some(TraceGroup::Setup), listing: 30, csv: 110,
+    }
+    /// The difference engine's first difference W (3-vector; W0 after setup).
+    W "W" {
+        role: Role::Iteration, shape: Shape::Vector, uses: Uses::Iter(IterMethod::Fdiff),
+        reset: 0,
+        frac: s(3, Guard::W),
+        golden: Golden::Setup { file: "w0.hex", name: "W0" },
+        trace: Some(TraceGroup::DifferenceEngine), listing: 80, csv: 10,
+    }
+    /// The difference engine's second difference D (3-vector, constant over a span).
+    D "D" {
+        role: Role::Iteration, shape: Shape::Vector, uses: Uses::Iter(IterMethod::Fdiff),
+        reset: 0,
+        frac: s(3, Guard::D),
+        golden: Golden::Setup { file: "d.hex", name: "D" },
+        trace: Some(TraceGroup::DifferenceEngine), listing: 90, csv: 20,
+    }
+    /// The output N (3-vector; the accumulator of W, so it carries W's fraction bits).
+    N "N" {
+        role: Role::Iteration, shape: Shape::Vector, uses: Uses::Always, reset: 0,
+        frac: s(2, Guard::W),
+        golden: Golden::Pixels("n.hex"),
+        trace: Some(TraceGroup::Output), listing: 100, csv: 0,
+    }
+    /// Horner iteration only: t = i·Δt.
+    T "t" {
+        role: Role::Wire, shape: Shape::Scalar, uses: Uses::Iter(IterMethod::Horner), reset: 0,
+        frac: u(1),
+        golden: Golden::None,
+        trace: None, listing: 110, csv: 120,
+    }
+    /// Horner iteration only: A = G·t + P (3-vector).
+    A "A" {
+        role: Role::Wire, shape: Shape::Vector, uses: Uses::Iter(IterMethod::Horner), reset: 0,
+        frac: s(4, Guard::None),
+        golden: Golden::None,
+        trace: None, listing: 120, csv: 130,
+    }
+}
+
+impl RegId {
+    pub const fn index(self) -> usize {
+        self as usize
+    }
+
+    /// Its row of the table.
+    pub const fn reg(self) -> &'static Register {
+        &REGISTERS[self as usize]
+    }
+
+    /// The canonical name, as in `--fmt` and in CSV columns (`fmt_W`).
+    pub const fn name(self) -> &'static str {
+        self.reg().name
+    }
+
+    /// Scalars are one word; vectors are three (x, y, z).
+    pub const fn is_vector(self) -> bool {
+        matches!(self.reg().shape, Shape::Vector)
+    }
+}
+
+/// The registers in the order of the datapath listings ([`Register::listing`]).
+pub fn in_listing_order() -> Vec<&'static Register> {
+    let mut v: Vec<&Register> = REGISTERS.iter().collect();
+    v.sort_by_key(|r| r.listing);
+    v
+}
+
+/// The registers in the order of the sweep's `fmt_` columns ([`Register::csv`]).
+pub fn in_csv_order() -> Vec<&'static Register> {
+    let mut v: Vec<&Register> = REGISTERS.iter().collect();
+    v.sort_by_key(|r| r.csv);
+    v
+}
+
+/// Every name, in table order, for messages and for serde.
+pub const NAMES: [&str; NREG] = {
+    let mut n = [""; NREG];
+    let mut i = 0;
+    while i < NREG {
+        n[i] = REGISTERS[i].name;
+        i += 1;
+    }
+    n
+};
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::collections::HashSet;
+
+    #[test]
+    fn rows_are_in_regid_order_with_unique_names_and_positions() {
+        for (i, r) in REGISTERS.iter().enumerate() {
+            assert_eq!(r.id.index(), i);
+            assert_eq!(RegId::ALL[i], r.id);
+            assert_eq!(r.column, format!("fmt_{}", r.name));
+        }
+        let names: HashSet<String> = REGISTERS.iter().map(|r| r.name.to_lowercase()).collect();
+        assert_eq!(
+            names.len(),
+            NREG,
+            "names are unique ignoring case (--fmt ignores it)"
+        );
+        let listing: HashSet<u16> = REGISTERS.iter().map(|r| r.listing).collect();
+        let csv: HashSet<u16> = REGISTERS.iter().map(|r| r.csv).collect();
+        assert_eq!((listing.len(), csv.len()), (NREG, NREG));
+    }
+
+    #[test]
+    fn rows_agree_with_themselves() {
+        for r in &REGISTERS {
+            // a traced or recorded register is stored, so it is not a wire or a ROM constant
+            if r.trace.is_some() || r.golden != Golden::None {
+                assert!(!matches!(r.role, Role::Wire | Role::Rom), "{}", r.name);
+            }
+            if let Golden::Inputs(_) = r.golden {
+                assert_eq!(r.role, Role::Input);
+            }
+        }
+        assert_eq!(
+            REGISTERS.iter().filter(|r| r.role == Role::Input).count(),
+            1,
+            "one input register holds both end normals"
+        );
+    }
+}
