@@ -14,6 +14,7 @@ pub mod output;
 pub mod paper;
 pub mod progress;
 pub mod reference;
+pub mod span_report;
 pub mod speed;
 pub mod sweep;
 pub mod trace;

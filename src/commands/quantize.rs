@@ -32,8 +32,9 @@ pub struct QuantizeRow {
     pub hex: String,
     pub quantized: f64,
     pub error: f64,
-    /// `no`, or the overflow mode that was applied (`sat`, `wrap`).
-    pub overflow: String,
+    /// The overflow mode that was applied (`sat`, `wrap`) if the value overflowed; `no` if not.
+    #[serde(serialize_with = "crate::output::flags::ser_no_or")]
+    pub overflow: Option<OverflowMode>,
 }
 
 /// Parse a decimal value; an infinity or NaN (or text that is not a number) is an error.
@@ -67,7 +68,7 @@ pub fn quantize_row(
         hex: format!("0x{}", fmt.hex(q.raw())),
         quantized,
         error: quantized - v,
-        overflow: if o { overflow.to_string() } else { "no".into() },
+        overflow: o.then_some(overflow),
     })
 }
 
@@ -81,14 +82,14 @@ pub fn run(a: QuantizeArgs) -> anyhow::Result<()> {
         .iter()
         .map(|v| quantize_row(fmt, v, a.rounding, a.overflow))
         .collect::<anyhow::Result<Vec<_>>>()?;
-    for r in rows.iter().filter(|r| r.overflow != "no") {
+    for (r, mode) in rows.iter().filter_map(|r| r.overflow.map(|m| (r, m))) {
         eprintln!(
             "warning: {} overflows {} (range [{}, {}]); {} gives {}",
             r.value,
             fmt,
             fmt.min_value(),
             fmt.max_value(),
-            r.overflow,
+            mode,
             r.quantized
         );
     }
@@ -109,8 +110,8 @@ mod tests {
         )
         .unwrap();
         assert_eq!(
-            (r.raw.as_str(), r.hex.as_str(), r.overflow.as_str()),
-            ("11585", "0x2d41", "no")
+            (r.raw.as_str(), r.hex.as_str(), r.overflow),
+            ("11585", "0x2d41", None)
         );
         let n = quantize_row(
             "s16f14".parse().unwrap(),
@@ -126,9 +127,32 @@ mod tests {
     fn out_of_range_is_reported_with_the_modes_result() {
         let f: Format = "s8f4".parse().unwrap();
         let s = quantize_row(f, "9", Rounding::Even, OverflowMode::Sat).unwrap();
-        assert_eq!((s.raw.as_str(), s.overflow.as_str()), ("127", "sat"));
+        assert_eq!(
+            (s.raw.as_str(), s.overflow),
+            ("127", Some(OverflowMode::Sat))
+        );
         let w = quantize_row(f, "9", Rounding::Even, OverflowMode::Wrap).unwrap();
-        assert_eq!((w.raw.as_str(), w.overflow.as_str()), ("-112", "wrap"));
+        assert_eq!(
+            (w.raw.as_str(), w.overflow),
+            ("-112", Some(OverflowMode::Wrap))
+        );
+        let csv = String::from_utf8(render(OutputFormat::Csv, &[s, w, r_ok()]).unwrap()).unwrap();
+        let col: Vec<&str> = csv
+            .lines()
+            .skip(1)
+            .map(|l| l.rsplit(',').next().unwrap())
+            .collect();
+        assert_eq!(col, ["sat", "wrap", "no"]);
+    }
+
+    fn r_ok() -> QuantizeRow {
+        quantize_row(
+            "s8f4".parse().unwrap(),
+            "1",
+            Rounding::Even,
+            OverflowMode::Sat,
+        )
+        .unwrap()
     }
 
     #[test]

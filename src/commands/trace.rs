@@ -1,11 +1,10 @@
 //! `spanshade trace --out traces/NAME.vcd`: a VCD trace of the cycle driver, with a GTKWave
 //! savefile beside it.
 
-use super::span::span_spec;
 use crate::design::DesignArgs;
 use crate::trace::write_trace;
 use crate::workload::args::WorkloadArgs;
-use crate::workload::{SpanF64, WorkloadKind};
+use crate::workload::{one_span, SpanF64, WorkloadKind};
 use anyhow::{anyhow, bail};
 use rtl_model::Datapath;
 use std::path::PathBuf;
@@ -25,7 +24,7 @@ pub struct TraceArgs {
     pub np: Option<String>,
     /// One span: its length.
     #[arg(long, requires_all = ["nl", "np"])]
-    pub len: Option<u64>,
+    pub len: Option<u32>,
     /// Without --nl/--np/--len: a seeded workload streamed back to back.
     #[arg(long, value_enum, default_value = "random")]
     pub workload: WorkloadKind,
@@ -55,12 +54,11 @@ pub fn run(a: TraceArgs) -> anyhow::Result<()> {
     let cfg = a.design.resolve()?;
     let spans: Vec<SpanF64> = match (&a.nl, &a.np, a.len) {
         (Some(nl), Some(np), Some(len)) => {
-            let s = span_spec(nl, np, len, &cfg.h)?;
-            vec![SpanF64 {
-                nl: s.nl,
-                np: s.np,
-                len: len as u32,
-            }]
+            let s = one_span(nl, np, len, &cfg.h)?;
+            for note in &s.notes {
+                eprintln!("{note}");
+            }
+            vec![s.span]
         }
         _ => {
             let w = WorkloadArgs {

@@ -38,7 +38,7 @@ pub fn write_set(dir: &Path, dp: &Datapath, p: &GoldenParams) -> anyhow::Result<
     let spans = golden_spans(p.seed, p.spans, p.max_angle, p.max_len, cfg.max_len);
     let inputs = spans
         .iter()
-        .map(|s| dp.span_from_f64(s.nl, s.np, s.len as u64))
+        .map(|s| dp.span_from_f64(s.nl, s.np, s.len.into()))
         .collect::<Result<Vec<_>, _>>()
         .map_err(|e| anyhow!("golden span: {e}"))?;
     let mut words: Vec<Vec<i128>> = vec![Vec::new(); SIGNALS.len()];

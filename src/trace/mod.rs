@@ -52,7 +52,7 @@ pub fn write_trace(
 ) -> anyhow::Result<StreamSummary> {
     let inputs = spans
         .iter()
-        .map(|s| dp.span_from_f64(s.nl, s.np, s.len as u64))
+        .map(|s| dp.span_from_f64(s.nl, s.np, s.len.into()))
         .collect::<Result<Vec<_>, _>>()
         .map_err(|e| anyhow!("span: {e}"))?;
     let file = std::fs::File::create(vcd_path)

@@ -5,9 +5,11 @@
 
 pub mod args;
 mod grid;
+mod one_span;
 mod random;
 
 pub use grid::GridWorkload;
+pub use one_span::{one_span, OneSpan};
 pub use random::RandomWorkload;
 
 use crate::reference::vec3::{add, cross, dot, normalize, scale};

@@ -1,0 +1,164 @@
+//! One span through the datapath, every pixel beside slerp and the float algorithm: the rows
+//! `spanshade span` prints (its setup registers, its overflows, its pixels).
+
+use crate::metrics::PixelError;
+use crate::reference::{slerp, Coefficients};
+use crate::workload::{t_of, SpanF64};
+use anyhow::anyhow;
+use rtl_model::config::registers::{in_listing_order, Golden};
+use rtl_model::config::RegId;
+use rtl_model::datapath::{SetupRegs, SpanOverflow};
+use rtl_model::fixed_point::{Format, Fx};
+use rtl_model::Datapath;
+use serde::Serialize;
+
+#[derive(Serialize, Debug, Clone)]
+pub struct PixelRow {
+    pub i: u32,
+    pub t: f64,
+    pub n_x: f64,
+    pub n_y: f64,
+    pub n_z: f64,
+    pub raw_x: String,
+    pub raw_y: String,
+    pub raw_z: String,
+    pub ref_x: f64,
+    pub ref_y: f64,
+    pub ref_z: f64,
+    pub err_vec: f64,
+    pub err_ang_deg: f64,
+    pub err_len: f64,
+}
+
+#[derive(Serialize, Debug, Clone)]
+pub struct RegRow {
+    pub register: String,
+    pub format: String,
+    pub hex: String,
+    pub value: f64,
+}
+
+#[derive(Serialize, Debug, Clone)]
+pub struct OverflowRow {
+    pub register: String,
+    pub count: u32,
+    pub first_cycle: u32,
+}
+
+/// The result of one span, ready to print.
+pub struct SpanReport {
+    pub setup: Vec<RegRow>,
+    pub overflows: Vec<OverflowRow>,
+    pub pixels: Vec<PixelRow>,
+    pub max_err_vec: f64,
+    pub floor_max_err_vec: f64,
+}
+
+impl SpanReport {
+    /// `REG=count` for every register that overflowed, or `none`.
+    pub fn overflow_summary(&self) -> String {
+        if self.overflows.is_empty() {
+            return "none".to_string();
+        }
+        let parts: Vec<String> = self
+            .overflows
+            .iter()
+            .map(|o| format!("{}={}", o.register, o.count))
+            .collect();
+        parts.join(" ")
+    }
+}
+
+pub fn hex(fmt: Format, raw: i128) -> String {
+    format!("0x{}", fmt.hex(raw))
+}
+
+fn value(fmt: Format, raw: i128) -> f64 {
+    Fx::from_raw(raw, fmt).map(Fx::to_f64).unwrap_or(f64::NAN)
+}
+
+/// The setup registers as golden sets record them (the table's `Golden::Setup` rows), in
+/// listing order.
+fn setup_rows(dp: &Datapath, s: &SetupRegs) -> Vec<RegRow> {
+    let mut rows = Vec::new();
+    for reg in in_listing_order() {
+        let Golden::Setup { name, .. } = reg.golden else {
+            continue;
+        };
+        let f = dp.format(reg.id);
+        let words = s
+            .words(reg.id)
+            .expect("a golden setup register is a setup register");
+        for (register, &raw) in reg.component_names(name).into_iter().zip(words) {
+            rows.push(RegRow {
+                register,
+                format: f.to_string(),
+                hex: hex(f, raw),
+                value: value(f, raw),
+            });
+        }
+    }
+    rows
+}
+
+/// Every register that overflowed, in table order.
+pub fn overflow_rows(o: &SpanOverflow) -> Vec<OverflowRow> {
+    RegId::ALL
+        .iter()
+        .filter_map(|&r| {
+            o.first_cycle(r).map(|c| OverflowRow {
+                register: r.name().into(),
+                count: o.count(r),
+                first_cycle: c,
+            })
+        })
+        .collect()
+}
+
+/// Run `span` through the datapath and compare each pixel with slerp and with the float
+/// algorithm (nothing quantized).
+pub fn run_one(dp: &Datapath, span: &SpanF64) -> anyhow::Result<SpanReport> {
+    let input = dp
+        .span_from_f64(span.nl, span.np, span.len.into())
+        .map_err(|e| anyhow!("--len: {e}"))?;
+    let setup = dp.run_setup(&input, 0);
+    let mut out = Vec::new();
+    let ovf = dp.run_span(&input, &mut out);
+    let nf = dp.format(RegId::N);
+    let coeffs = Coefficients::new(span.nl, span.np, &dp.config().h);
+    let mut floor = Vec::new();
+    coeffs.pixels(dp.config().iter, out.len(), &mut floor);
+    let mut pixels = Vec::with_capacity(out.len());
+    let (mut max_err, mut floor_max) = (0.0f64, 0.0f64);
+    for ((i, raw), float) in (0u32..).zip(&out).zip(&floor) {
+        let t = t_of(i, span.len);
+        let n = raw.map(|r| value(nf, r));
+        let r = slerp(span.nl, span.np, t);
+        let e = PixelError::of(n, r);
+        max_err = max_err.max(e.vec);
+        floor_max = floor_max.max(PixelError::of(*float, r).vec);
+        pixels.push(PixelRow {
+            i,
+            t,
+            n_x: n[0],
+            n_y: n[1],
+            n_z: n[2],
+            raw_x: hex(nf, raw[0]),
+            raw_y: hex(nf, raw[1]),
+            raw_z: hex(nf, raw[2]),
+            ref_x: r[0],
+            ref_y: r[1],
+            ref_z: r[2],
+            err_vec: e.vec,
+            err_ang_deg: e.ang_deg,
+            err_len: e.len,
+        });
+    }
+    Ok(SpanReport {
+        setup: setup_rows(dp, &setup),
+        overflows: overflow_rows(&ovf),
+        pixels,
+        max_err_vec: max_err,
+        floor_max_err_vec: floor_max,
+    })
+}
