@@ -26,9 +26,8 @@ pub enum Signal {
 /// Every file of a set, in manifest order: the inputs, len, the setup registers (in the
 /// table's listing order), then the per-pixel outputs.
 pub static SIGNALS: LazyLock<Vec<(&'static str, Signal)>> = LazyLock::new(|| {
-    let regs = in_listing_order();
     let mut v = Vec::new();
-    for r in &regs {
+    for r in in_listing_order() {
         if let Golden::Inputs(ends) = r.golden {
             for (end, (file, _)) in ends.into_iter().enumerate() {
                 v.push((file, Signal::Input { reg: r.id, end }));
@@ -36,12 +35,12 @@ pub static SIGNALS: LazyLock<Vec<(&'static str, Signal)>> = LazyLock::new(|| {
         }
     }
     v.push(("len.hex", Signal::Len));
-    for r in &regs {
+    for r in in_listing_order() {
         if let Golden::Setup { file, .. } = r.golden {
             v.push((file, Signal::Setup(r.id)));
         }
     }
-    for r in &regs {
+    for r in in_listing_order() {
         if let Golden::Pixels(file) = r.golden {
             v.push((file, Signal::Pixels(r.id)));
         }

@@ -41,10 +41,9 @@ impl RegSignal {
 /// Every traced register, by trace group (setup: r, h, dt, S; coefficients: the shadow
 /// bank's G, P, Q; difference engine: W, D; output: N), each group in listing order.
 pub fn register_signals(dp: &Datapath) -> Vec<RegSignal> {
-    let regs = in_listing_order();
     let mut v = Vec::new();
     for group in TraceGroup::ALL {
-        for r in regs.iter().filter(|r| r.trace == Some(group)) {
+        for r in in_listing_order().filter(|r| r.trace == Some(group)) {
             for (component, name) in r.component_names(r.name).into_iter().enumerate() {
                 v.push(RegSignal {
                     group,

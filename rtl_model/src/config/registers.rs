@@ -24,6 +24,22 @@
 //! itself in them: [`Register::listing`] (the datapath's listings: trace signals, golden files,
 //! the setup registers `span` prints) and [`Register::csv`] (the sweep's `fmt_` columns).
 //! Positions leave gaps of 10, so that a new register slots in without renumbering.
+//!
+//! # Iterating it
+//! ```
+//! use rtl_model::config::registers::{in_csv_order, Shape};
+//! use rtl_model::config::{DatapathConfig, RegId, REGISTERS};
+//! let cfg = DatapathConfig::default();
+//! let vectors: Vec<&str> = REGISTERS
+//!     .iter()
+//!     .filter(|r| r.shape == Shape::Vector && r.uses.by(&cfg.h, cfg.iter))
+//!     .map(|r| r.name)
+//!     .collect();
+//! assert_eq!(vectors, ["in", "S", "G", "P", "Q", "W", "D", "N"]);
+//! assert_eq!(cfg.formats[RegId::N].to_string(), "s24f22");
+//! let columns: Vec<&str> = in_csv_order().take(3).map(|r| r.column).collect();
+//! assert_eq!(columns, ["fmt_N", "fmt_W", "fmt_D"]);
+//! ```
 
 use super::{HMethod, IterMethod};
 
@@ -378,18 +394,46 @@ impl RegId {
     }
 }
 
-/// The registers in the order of the datapath listings ([`Register::listing`]).
-pub fn in_listing_order() -> Vec<&'static Register> {
-    let mut v: Vec<&Register> = REGISTERS.iter().collect();
-    v.sort_by_key(|r| r.listing);
-    v
+/// The registers in the order of the datapath listings ([`Register::listing`]): trace
+/// signals, golden files, `span`'s setup registers.
+pub fn in_listing_order() -> impl Iterator<Item = &'static Register> {
+    LISTING_ORDER.iter().map(|r| r.reg())
 }
 
 /// The registers in the order of the sweep's `fmt_` columns ([`Register::csv`]).
-pub fn in_csv_order() -> Vec<&'static Register> {
-    let mut v: Vec<&Register> = REGISTERS.iter().collect();
-    v.sort_by_key(|r| r.csv);
-    v
+pub fn in_csv_order() -> impl Iterator<Item = &'static Register> {
+    CSV_ORDER.iter().map(|r| r.reg())
+}
+
+const LISTING_ORDER: [RegId; NREG] = sorted(false);
+const CSV_ORDER: [RegId; NREG] = sorted(true);
+
+/// The ids sorted by their `csv` (or `listing`) position, at compile time.
+const fn sorted(csv: bool) -> [RegId; NREG] {
+    const fn key(r: &Register, csv: bool) -> u16 {
+        if csv {
+            r.csv
+        } else {
+            r.listing
+        }
+    }
+    let mut ids = RegId::ALL;
+    let mut i = 0;
+    while i < NREG {
+        let mut m = i;
+        let mut j = i + 1;
+        while j < NREG {
+            if key(ids[j].reg(), csv) < key(ids[m].reg(), csv) {
+                m = j;
+            }
+            j += 1;
+        }
+        let t = ids[i];
+        ids[i] = ids[m];
+        ids[m] = t;
+        i += 1;
+    }
+    ids
 }
 
 /// Every name, in table order, for messages and for serde.
@@ -424,6 +468,16 @@ mod tests {
         let listing: HashSet<u16> = REGISTERS.iter().map(|r| r.listing).collect();
         let csv: HashSet<u16> = REGISTERS.iter().map(|r| r.csv).collect();
         assert_eq!((listing.len(), csv.len()), (NREG, NREG));
+        let l: Vec<u16> = in_listing_order().map(|r| r.listing).collect();
+        let c: Vec<u16> = in_csv_order().map(|r| r.csv).collect();
+        assert!(
+            l.len() == NREG && l.windows(2).all(|w| w[0] < w[1]),
+            "{l:?}"
+        );
+        assert!(
+            c.len() == NREG && c.windows(2).all(|w| w[0] < w[1]),
+            "{c:?}"
+        );
     }
 
     #[test]
