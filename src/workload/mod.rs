@@ -5,10 +5,12 @@
 
 pub mod args;
 mod grid;
+mod one_span;
 pub mod prng;
 mod random;
 
 pub use grid::GridWorkload;
+pub use one_span::{one_span, OneSpan};
 pub use prng::Prng;
 pub use random::RandomWorkload;
 
