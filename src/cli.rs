@@ -38,8 +38,10 @@ pub fn main() -> ExitCode {
     let cli = Cli::parse();
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
+        // A reader that went away (`| head`) ends the program quietly, as SIGPIPE would.
+        Err(e) if crate::output::stdout::is_closed_pipe(&e) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("Error: {e:#}");
+            crate::output::stdout::note(&format!("Error: {e:#}"));
             ExitCode::from(crate::error::exit_code(&e))
         }
     }

@@ -3,7 +3,6 @@
 //! The cycle-level datapath and the fixed-point arithmetic live in the `rtl_model` crate; this
 //! crate holds the float references, the workloads, the sweep, the tracer and the CLI.
 
-pub mod atomic_file;
 pub mod cli;
 pub mod commands;
 pub mod design;

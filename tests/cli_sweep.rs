@@ -164,9 +164,10 @@ fn error_falls_with_bits_in_the_default_sweep() {
 }
 
 #[test]
-fn a_stopped_sweep_leaves_a_valid_output_file() {
+fn a_stopped_sweep_leaves_only_a_partial_file_never_the_final_name() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("sweep.csv");
+    let partial = dir.path().join("sweep.csv.partial");
     let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_spanshade"))
         .args([
             "sweep",
@@ -189,7 +190,7 @@ fn a_stopped_sweep_leaves_a_valid_output_file() {
         .spawn()
         .unwrap();
     let start = std::time::Instant::now();
-    while !out.exists() && start.elapsed() < std::time::Duration::from_secs(60) {
+    while !partial.exists() && start.elapsed() < std::time::Duration::from_secs(60) {
         std::thread::sleep(std::time::Duration::from_millis(20));
     }
     std::thread::sleep(std::time::Duration::from_millis(100));
@@ -200,16 +201,45 @@ fn a_stopped_sweep_leaves_a_valid_output_file() {
         !finished_early,
         "the sweep ended before it could be stopped; make it longer"
     );
-    let text = std::fs::read_to_string(&out).expect("a partial file was written");
+    assert!(
+        !out.exists(),
+        "an unfinished sweep must not leave a file under the final name"
+    );
+    let text = std::fs::read_to_string(&partial).expect("a partial file was written");
     let (h, rows) = csv_records(&text);
     assert_eq!(h.get(0), Some("config"));
     assert!(!rows.is_empty() && rows.len() < 198, "{} rows", rows.len());
     for r in &rows {
         assert_eq!(r.len(), h.len());
     }
-    // no temporary file left half-written under the final name's siblings matters less; the
-    // final name holds a whole file
     assert!(text.ends_with('\n'));
+}
+
+#[test]
+fn a_finished_sweep_renames_its_output_into_place_and_removes_the_partial() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("s.csv");
+    let o = spanshade(&[
+        "sweep",
+        "--spans",
+        "40",
+        "--frac",
+        "8..=9",
+        "--h",
+        "cheb2",
+        "--format",
+        "csv",
+        "-q",
+        "--output",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(out.exists());
+    let names: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .collect();
+    assert_eq!(names, ["s.csv"], "no .partial or temporary file is left");
 }
 
 #[test]

@@ -7,12 +7,11 @@ use std::path::PathBuf;
 use std::process::Command;
 
 mod common;
-use common::have;
+use common::require_tools;
 
 #[test]
 fn gtkwave_shows_every_signal_of_each_savefile() {
-    if !(have("gtkwave") && have("xvfb-run") && have("timeout")) {
-        eprintln!("skipped: gtkwave or xvfb-run is not installed");
+    if !require_tools(&["gtkwave", "xvfb-run", "timeout"]) {
         return;
     }
     let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 mod common;
-use common::have;
+use common::require_tools;
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -61,8 +61,7 @@ fn committed_traces_regenerate_byte_for_byte() {
 /// Needs GTKWave (`apt-get install gtkwave`); CI installs it.
 #[test]
 fn gtkwave_vcd2fst_accepts_every_committed_trace() {
-    if !have("vcd2fst") {
-        eprintln!("skipped: vcd2fst (GTKWave) is not installed");
+    if !require_tools(&["vcd2fst"]) {
         return;
     }
     let scratch = tempfile::tempdir().unwrap();

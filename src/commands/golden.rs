@@ -3,6 +3,7 @@
 use crate::design::DesignArgs;
 use crate::error::CheckFailed;
 use crate::golden::{check, write_set, GoldenParams};
+use crate::output::stdout::note;
 use anyhow::{anyhow, bail};
 use rtl_model::Datapath;
 use std::path::PathBuf;
@@ -40,8 +41,9 @@ pub fn run(a: GoldenArgs) -> anyhow::Result<()> {
     if let Some(dir) = &a.check {
         let r = check(dir)?;
         if r.passed() {
-            println!("{}: all {} words match", dir.display(), r.words);
-            return Ok(());
+            return super::print_bytes(
+                format!("{}: all {} words match\n", dir.display(), r.words).as_bytes(),
+            );
         }
         let mut msg = format!(
             "{}: {} of {} words differ",
@@ -63,7 +65,7 @@ pub fn run(a: GoldenArgs) -> anyhow::Result<()> {
         }
         return Err(CheckFailed(msg).into());
     }
-    let (dir, dp, params) = if let Some(dir) = &a.update {
+    let (dir, dp, params, flag) = if let Some(dir) = &a.update {
         let m = crate::golden::read_manifest(dir)?;
         let dp = Datapath::new(m.design.clone()).map_err(|e| anyhow!("design point: {e}"))?;
         let p = GoldenParams {
@@ -73,7 +75,7 @@ pub fn run(a: GoldenArgs) -> anyhow::Result<()> {
             max_len: m.max_len,
             command: m.command,
         };
-        (dir.clone(), dp, p)
+        (dir.clone(), dp, p, "--update")
     } else {
         let dir = a.out.clone().expect("clap requires one mode");
         if !(a.max_angle >= 0.0 && a.max_angle <= 180.0) {
@@ -92,15 +94,15 @@ pub fn run(a: GoldenArgs) -> anyhow::Result<()> {
             max_len: a.max_len,
             command: format!("spanshade {}", args.join(" ")),
         };
-        (dir, dp, p)
+        (dir, dp, p, "--out")
     };
-    let m = write_set(&dir, &dp, &params)?;
-    eprintln!(
+    let m = write_set(&dir, flag, &dp, &params)?;
+    note(&format!(
         "{}: {} spans, {} pixels, {} files",
         dir.display(),
         m.spans,
         m.pixels,
         m.files.len()
-    );
+    ));
     Ok(())
 }

@@ -8,13 +8,7 @@ pub mod span;
 pub mod sweep;
 pub mod trace;
 
-use std::io::Write;
-
-/// Write a command's output to stdout, turning a closed pipe into a quiet success.
+/// Write a command's output to stdout (see [`crate::output::stdout`] for the policy).
 pub fn print_bytes(bytes: &[u8]) -> anyhow::Result<()> {
-    let mut out = std::io::stdout().lock();
-    match out.write_all(bytes).and_then(|_| out.flush()) {
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
-        other => Ok(other?),
-    }
+    Ok(crate::output::stdout::print(bytes)?)
 }

@@ -22,17 +22,20 @@ pub fn run(a: PaperArgs) -> anyhow::Result<()> {
             Duration::from_millis(150),
         )));
     }
+    let mut out = Vec::new();
     if a.format == OutputFormat::Table {
-        println!("{}", grid.describe());
+        out.extend_from_slice(format!("{}\n", grid.describe()).as_bytes());
     }
     let failed: Vec<&str> = rows
         .iter()
         .filter(|r| r.holds == "no")
         .map(|r| r.id.as_str())
         .collect();
-    super::print_bytes(&render(a.format, &rows)?)?;
+    out.extend(render(a.format, &rows)?);
     if !failed.is_empty() && a.format == OutputFormat::Table {
-        println!("claims that do not hold here: {}", failed.join(", "));
+        out.extend_from_slice(
+            format!("claims that do not hold here: {}\n", failed.join(", ")).as_bytes(),
+        );
     }
-    Ok(())
+    super::print_bytes(&out)
 }

@@ -1,5 +1,6 @@
 //! `spanshade quantize FORMAT VALUE...`: what a decimal value becomes in a fixed-point format.
 
+use crate::output::stdout::note;
 use crate::output::{render, OutputFormat};
 use anyhow::{anyhow, Context};
 use rtl_model::fixed_point::{Format, Fx, OverflowMode, Rounding};
@@ -82,7 +83,7 @@ pub fn run(a: QuantizeArgs) -> anyhow::Result<()> {
         .map(|v| quantize_row(fmt, v, a.rounding, a.overflow))
         .collect::<anyhow::Result<Vec<_>>>()?;
     for r in rows.iter().filter(|r| r.overflow != "no") {
-        eprintln!(
+        note(&format!(
             "warning: {} overflows {} (range [{}, {}]); {} gives {}",
             r.value,
             fmt,
@@ -90,7 +91,7 @@ pub fn run(a: QuantizeArgs) -> anyhow::Result<()> {
             fmt.max_value(),
             r.overflow,
             r.quantized
-        );
+        ));
     }
     super::print_bytes(&render(a.format_out, &rows)?)
 }

@@ -2,6 +2,7 @@
 
 use crate::design::{parse_vec3, DesignArgs};
 use crate::metrics::PixelError;
+use crate::output::stdout::{note, note_raw};
 use crate::output::{render, OutputFormat};
 use crate::reference::vec3::{dot, norm, scale};
 use crate::reference::{slerp, Coefficients, V3};
@@ -50,7 +51,9 @@ pub fn span_spec(nl: &str, np: &str, len: u64, h: &HMethod) -> anyhow::Result<Sp
             bail!("{flag} `{text}`: a zero vector has no direction");
         }
         if (n - 1.0).abs() > 1e-12 {
-            eprintln!("note: {flag} was not unit length (|v| = {n}); normalised");
+            note(&format!(
+                "note: {flag} was not unit length (|v| = {n}); normalised"
+            ));
         }
         ends[k] = scale(v, 1.0 / n);
     }
@@ -59,10 +62,10 @@ pub fn span_spec(nl: &str, np: &str, len: u64, h: &HMethod) -> anyhow::Result<Sp
         bail!("--nl and --np are antiparallel: the exact midpoint h = 1/sqrt(2(1 + r)) is infinite at r = -1");
     }
     if r < 0.0 {
-        eprintln!(
+        note(&format!(
             "warning: the span is {:.2} degrees wide, outside the Chebyshev fit (r in [0, 1], up to 90 degrees)",
             r.clamp(-1.0, 1.0).acos().to_degrees()
-        );
+        ));
     }
     Ok(SpanSpec {
         nl: ends[0],
@@ -241,11 +244,11 @@ pub fn run(a: SpanArgs) -> anyhow::Result<()> {
             super::print_bytes(&out)
         }
         OutputFormat::Csv => {
-            eprint!(
-                "{}",
-                String::from_utf8_lossy(&render(OutputFormat::Table, &rep.setup)?)
-            );
-            eprintln!("{summary}");
+            note_raw(&String::from_utf8_lossy(&render(
+                OutputFormat::Table,
+                &rep.setup,
+            )?));
+            note(&summary);
             super::print_bytes(&render(OutputFormat::Csv, &rep.pixels)?)
         }
         OutputFormat::Json => {

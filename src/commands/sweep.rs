@@ -1,7 +1,8 @@
 //! `spanshade sweep`: word-width exploration against slerp.
 
-use crate::atomic_file::{check_writable, write_atomic};
 use crate::design::load_config;
+use crate::output::file::{check_writable, Incremental};
+use crate::output::stdout::{note, note_raw};
 use crate::output::{render, OutputFormat};
 use crate::progress::Progress;
 use crate::sweep::axes::{parse_int_list, parse_name_list, Axes, Vary};
@@ -69,7 +70,9 @@ pub struct SweepArgs {
     /// Output: a table, CSV (one row per design point) or JSON (the same fields).
     #[arg(long, value_enum, default_value_t)]
     pub format: OutputFormat,
-    /// Write the output to FILE (atomically, and re-written as results come in) instead of stdout.
+    /// Write the output to FILE instead of stdout. While the sweep runs, the results so far are
+    /// re-written to FILE.partial; FILE itself appears (atomically, replacing any old one) only
+    /// when the sweep has finished. A device or FIFO is written once, at the end.
     #[arg(long, value_name = "FILE")]
     pub output: Option<PathBuf>,
     /// Draw max error against cost to FILE.svg or FILE.png.
@@ -259,24 +262,31 @@ fn execute(a: &SweepArgs, plan: &SweepPlan) -> anyhow::Result<()> {
     let workload = a.workload.build()?;
     let prepared = Prepared::new(workload.as_ref());
     if plan.is_default && !a.quiet {
-        eprintln!(
+        note(&format!(
             "spanshade sweep: the embedded default (--frac {DEFAULT_FRAC} --h {DEFAULT_H} --target-lsb8 {DEFAULT_TARGET_LSB8}); {} design points",
             plan.points.len()
-        );
+        ));
     }
     let progress = Progress::new(plan.points.len() as u64, "sweep", a.quiet);
+    let output = a
+        .output
+        .as_deref()
+        .map(|p| Incremental::new(p, "--output"))
+        .transpose()?;
     let last_write = Mutex::new(Instant::now());
     let write_error: Mutex<Option<anyhow::Error>> = Mutex::new(None);
     let on_result = |so_far: &[PointResult]| {
         progress.set(so_far.len() as u64);
-        let Some(path) = &a.output else { return };
+        let Some(out) = output.as_ref().filter(|o| o.partial().is_some()) else {
+            return;
+        };
         let mut last = last_write.lock().expect("lock");
         if last.elapsed() < Duration::from_millis(250) {
             return;
         }
         *last = Instant::now();
         let r = rows(so_far, plan.target);
-        let text = render_rows(a.format, &r, "").and_then(|b| write_atomic(path, &b, "--output"));
+        let text = render_rows(a.format, &r, "").and_then(|b| Ok(out.update(&b)?));
         if let Err(e) = text {
             *write_error.lock().expect("lock") = Some(e);
         }
@@ -289,17 +299,17 @@ fn execute(a: &SweepArgs, plan: &SweepPlan) -> anyhow::Result<()> {
     let rows = rows(&results, plan.target);
     let ans = answer(&rows, plan.target, &prepared.description);
     let bytes = render_rows(a.format, &rows, &ans)?;
-    match &a.output {
-        Some(p) => {
-            write_atomic(p, &bytes, "--output")?;
+    match output {
+        Some(out) => {
+            out.finish(&bytes)?;
             if !a.quiet {
-                eprint!("{ans}");
+                note_raw(&ans);
             }
         }
         None => super::print_bytes(&bytes)?,
     }
     if a.format != OutputFormat::Table && a.output.is_none() && !a.quiet {
-        eprint!("{ans}");
+        note_raw(&ans);
     }
     if let Some(p) = &a.plot {
         let t = plan.target.and_then(|t| match t {

@@ -3,6 +3,7 @@
 
 use super::span::span_spec;
 use crate::design::DesignArgs;
+use crate::output::stdout::note;
 use crate::trace::write_trace;
 use crate::workload::args::WorkloadArgs;
 use crate::workload::{SpanF64, WorkloadKind};
@@ -82,7 +83,7 @@ pub fn run(a: TraceArgs) -> anyhow::Result<()> {
         );
     }
     let sum = write_trace(&dp, &spans, a.max_cycles, &a.out)?;
-    eprintln!(
+    note(&format!(
         "{}: {} cycles, {} pixels, {} of {} spans done{}; savefile {}",
         a.out.display(),
         sum.cycles,
@@ -95,6 +96,6 @@ pub fn run(a: TraceArgs) -> anyhow::Result<()> {
             ""
         },
         a.out.with_extension("gtkw").display()
-    );
+    ));
     Ok(())
 }

@@ -2,8 +2,8 @@
 
 use super::files::{FileEntry, Manifest, Signal, MANIFEST, SIGNALS, VERSION};
 use super::spans::golden_spans;
-use crate::atomic_file::write_atomic;
-use anyhow::{anyhow, Context};
+use crate::output::file::{create_dir_all, write_file};
+use anyhow::anyhow;
 use rtl_model::Datapath;
 use sha2::{Digest, Sha256};
 use std::path::Path;
@@ -32,8 +32,14 @@ pub fn sha256_hex(bytes: &[u8]) -> String {
     format!("{:x}", Sha256::digest(bytes))
 }
 
-/// Run the model over the set's spans and write every file and the manifest into `dir`.
-pub fn write_set(dir: &Path, dp: &Datapath, p: &GoldenParams) -> anyhow::Result<Manifest> {
+/// Run the model over the set's spans and write every file and the manifest into `dir`
+/// (`flag`, `--out` or `--update`, names the folder in errors).
+pub fn write_set(
+    dir: &Path,
+    flag: &str,
+    dp: &Datapath,
+    p: &GoldenParams,
+) -> anyhow::Result<Manifest> {
     let cfg = dp.config();
     let spans = golden_spans(p.seed, p.spans, p.max_angle, p.max_len, cfg.max_len);
     let inputs = spans
@@ -57,13 +63,12 @@ pub fn write_set(dir: &Path, dp: &Datapath, p: &GoldenParams) -> anyhow::Result<
             }
         }
     }
-    std::fs::create_dir_all(dir)
-        .with_context(|| format!("--out {}: cannot create", dir.display()))?;
+    create_dir_all(dir, flag)?;
     let mut files = Vec::new();
     for (k, (name, sig)) in SIGNALS.iter().enumerate() {
         let fmt = sig.format(cfg);
         let text = hex_lines(&words[k], fmt);
-        write_atomic(&dir.join(name), text.as_bytes(), "--out")?;
+        write_file(&dir.join(name), flag, text.as_bytes())?;
         files.push(FileEntry {
             name: name.to_string(),
             format: fmt.to_string(),
@@ -91,6 +96,6 @@ pub fn write_set(dir: &Path, dp: &Datapath, p: &GoldenParams) -> anyhow::Result<
         p.command,
         toml::to_string(&manifest).map_err(|e| anyhow!("manifest: {e}"))?
     );
-    write_atomic(&dir.join(MANIFEST), text.as_bytes(), "--out")?;
+    write_file(&dir.join(MANIFEST), flag, text.as_bytes())?;
     Ok(manifest)
 }

@@ -1,10 +1,13 @@
-//! Output formats for row records: one file per format, one entry point.
+//! Everything the program puts out: the one file writer ([`file`]), the one stdout writer
+//! ([`stdout`]), and the output formats for row records.
 //!
 //! A command builds a `Vec` of serde records; [`render`] turns them into a readable table, CSV
 //! (header from the field names) or JSON (an array of objects with the same fields).
 
 mod csv;
+pub mod file;
 mod json;
+pub mod stdout;
 mod table;
 
 use serde::Serialize;

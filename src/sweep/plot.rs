@@ -3,6 +3,7 @@
 
 use super::row::SweepRow;
 use anyhow::{anyhow, bail, Context};
+use image::ImageEncoder;
 use plotters::prelude::*;
 use std::path::Path;
 
@@ -34,22 +35,50 @@ pub fn plot_kind(path: &Path) -> anyhow::Result<&'static str> {
 }
 
 pub fn plot(path: &Path, rows: &[SweepRow], target_err_vec: Option<f64>) -> anyhow::Result<()> {
+    let bytes = render_plot(path, rows, target_err_vec)?;
+    crate::output::file::write_file(path, "--plot", &bytes)?;
+    Ok(())
+}
+
+/// The plot's bytes, SVG or PNG by `path`'s extension (drawn in memory, written by the caller
+/// through the one file writer).
+pub fn render_plot(
+    path: &Path,
+    rows: &[SweepRow],
+    target_err_vec: Option<f64>,
+) -> anyhow::Result<Vec<u8>> {
     register_font();
     let draw = |e: &dyn std::fmt::Display| anyhow!("--plot {}: {e}", path.display());
+    let (w, h) = SIZE;
     match plot_kind(path)? {
         "svg" => {
-            let root = SVGBackend::new(path, (960, 600)).into_drawing_area();
-            chart(&root, rows, target_err_vec).map_err(|e| draw(&e))?;
-            root.present().map_err(|e| draw(&e))
+            let mut svg = String::new();
+            {
+                let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
+                chart(&root, rows, target_err_vec).map_err(|e| draw(&e))?;
+                root.present().map_err(|e| draw(&e))?;
+            }
+            Ok::<_, anyhow::Error>(svg.into_bytes())
         }
         _ => {
-            let root = BitMapBackend::new(path, (960, 600)).into_drawing_area();
-            chart(&root, rows, target_err_vec).map_err(|e| draw(&e))?;
-            root.present().map_err(|e| draw(&e))
+            let mut rgb = vec![0u8; w as usize * h as usize * 3];
+            {
+                let root = BitMapBackend::with_buffer(&mut rgb, SIZE).into_drawing_area();
+                chart(&root, rows, target_err_vec).map_err(|e| draw(&e))?;
+                root.present().map_err(|e| draw(&e))?;
+            }
+            let mut png = Vec::new();
+            image::codecs::png::PngEncoder::new(&mut png)
+                .write_image(&rgb, w, h, image::ColorType::Rgb8)
+                .map_err(|e| draw(&e))?;
+            Ok(png)
         }
     }
     .with_context(|| format!("--plot {}", path.display()))
 }
+
+/// Plot size in pixels.
+const SIZE: (u32, u32) = (960, 600);
 
 fn chart<DB: DrawingBackend>(
     root: &DrawingArea<DB, plotters::coord::Shift>,

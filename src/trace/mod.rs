@@ -34,11 +34,11 @@ pub mod gtkw;
 pub mod signals;
 pub mod vcd_observer;
 
+use crate::output::file::{write_file, FileWriter};
 use crate::workload::SpanF64;
 use anyhow::{anyhow, Context};
 use rtl_model::datapath::{Simulator, StreamSummary};
 use rtl_model::Datapath;
-use std::io::BufWriter;
 use std::path::Path;
 use vcd_observer::VcdObserver;
 
@@ -55,9 +55,8 @@ pub fn write_trace(
         .map(|s| dp.span_from_f64(s.nl, s.np, s.len as u64))
         .collect::<Result<Vec<_>, _>>()
         .map_err(|e| anyhow!("span: {e}"))?;
-    let file = std::fs::File::create(vcd_path)
-        .with_context(|| format!("--out {}: cannot create", vcd_path.display()))?;
-    let mut out = BufWriter::with_capacity(1 << 20, file);
+    // Streamed into a temporary file (or a FIFO as it comes), committed when complete.
+    let mut out = FileWriter::create(vcd_path, "--out")?;
     let comment = format!(
         "spanshade trace: timescale 1 ns, clock period {} ns; design point (TOML):\n{}",
         vcd_observer::CLOCK_PERIOD_NS,
@@ -67,9 +66,7 @@ pub fn write_trace(
     let mut obs = VcdObserver::new(&mut out, dp, spans, &comment).with_context(ctx)?;
     let summary = Simulator::new(dp).run_stream(inputs, max_cycles, &mut obs);
     obs.finish().with_context(ctx)?;
-    out.into_inner()
-        .map_err(|e| e.into_error())
-        .with_context(ctx)?;
+    out.commit()?;
     let gtkw_path = vcd_path.with_extension("gtkw");
     let name = |p: &Path| {
         p.file_name()
@@ -77,7 +74,6 @@ pub fn write_trace(
             .unwrap_or_default()
     };
     let save = gtkw::savefile(dp, &name(vcd_path), &name(&gtkw_path), summary.cycles);
-    std::fs::write(&gtkw_path, save)
-        .with_context(|| format!("{}: cannot write", gtkw_path.display()))?;
+    write_file(&gtkw_path, "--out (its savefile)", save.as_bytes())?;
     Ok(summary)
 }
