@@ -6,6 +6,7 @@
 
 mod csv;
 pub mod file;
+pub mod flags;
 mod json;
 pub mod stdout;
 mod table;
