@@ -2,7 +2,7 @@
 
 use crate::design::DesignArgs;
 use crate::error::CheckFailed;
-use crate::golden::{check, write_set, GoldenParams};
+use crate::golden::{check, write_set_as, GoldenParams};
 use crate::output::stdout::note;
 use anyhow::{anyhow, bail};
 use rtl_model::Datapath;
@@ -96,7 +96,7 @@ pub fn run(a: GoldenArgs) -> anyhow::Result<()> {
         };
         (dir, dp, p, "--out")
     };
-    let m = write_set(&dir, flag, &dp, &params)?;
+    let m = write_set_as(&dir, flag, &dp, &params)?;
     note(&format!(
         "{}: {} spans, {} pixels, {} files",
         dir.display(),

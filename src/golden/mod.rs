@@ -14,4 +14,4 @@ mod write;
 pub use check::{check, read_manifest, CheckReport, Mismatch};
 pub use files::{FileEntry, Manifest, Signal, SIGNALS};
 pub use spans::golden_spans;
-pub use write::{write_set, GoldenParams};
+pub use write::{write_set, write_set_as, GoldenParams};

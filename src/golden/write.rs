@@ -32,9 +32,13 @@ pub fn sha256_hex(bytes: &[u8]) -> String {
     format!("{:x}", Sha256::digest(bytes))
 }
 
-/// Run the model over the set's spans and write every file and the manifest into `dir`
-/// (`flag`, `--out` or `--update`, names the folder in errors).
-pub fn write_set(
+/// Run the model over the set's spans and write every file and the manifest into `dir`.
+pub fn write_set(dir: &Path, dp: &Datapath, p: &GoldenParams) -> anyhow::Result<Manifest> {
+    write_set_as(dir, "--out", dp, p)
+}
+
+/// [`write_set`], with `flag` (`--out` or `--update`) naming the folder in errors.
+pub fn write_set_as(
     dir: &Path,
     flag: &str,
     dp: &Datapath,
