@@ -10,6 +10,7 @@ pub mod design;
 pub mod error;
 pub mod golden;
 pub mod metrics;
+pub mod optimize;
 pub mod output;
 pub mod paper;
 pub mod progress;

@@ -41,6 +41,16 @@ impl Progress {
         self.bar.set_position(pos);
     }
 
+    /// The bar's length, for work whose size is known only once it starts.
+    pub fn set_length(&self, len: u64) {
+        self.bar.set_length(len);
+    }
+
+    /// The text before the bar (what is being done, and how far).
+    pub fn set_message(&self, msg: String) {
+        self.bar.set_message(msg);
+    }
+
     pub fn finish(&self) {
         self.bar.finish_and_clear();
     }

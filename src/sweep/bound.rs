@@ -39,7 +39,7 @@
 //! linear analysis; the measured overflow count says what happened).
 
 use crate::paper::errors_up_to;
-use rtl_model::config::{DatapathConfig, HMethod, IterMethod};
+use rtl_model::config::{DatapathConfig, HMethod, IterMethod, RegId, NREG};
 use rtl_model::fixed_point::{Format, Rounding};
 
 /// The float algorithm's ranges and error over span angles up to ψmax.
@@ -96,6 +96,65 @@ fn fits(f: Format, bound: f64, nonneg: bool) -> bool {
     bound.is_finite() && bound <= f.max_value() && (f.is_signed() || nonneg)
 }
 
+/// The value range of one register: every value it can hold has magnitude at most `max_abs`
+/// (+∞ if unbounded), and is never negative when `nonneg`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Range {
+    pub max_abs: f64,
+    pub nonneg: bool,
+}
+
+impl Range {
+    /// Whether every value in the range fits `f`.
+    pub fn fits(&self, f: Format) -> bool {
+        fits(f, self.max_abs, self.nonneg)
+    }
+}
+
+/// Every register's value range for a design point's fraction bits and methods (the ranges
+/// depend on the formats only through their fraction bits and the rounding), for spans up to
+/// ψmax and Lmax pixels; `None` for a register the design point does not compute.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Ranges(pub [Option<Range>; NREG]);
+
+impl Ranges {
+    fn note(&mut self, reg: RegId, bound: f64, nonneg: bool) {
+        let slot = &mut self.0[reg.index()];
+        let b = if bound.is_nan() { f64::INFINITY } else { bound };
+        *slot = Some(match *slot {
+            None => Range {
+                max_abs: b,
+                nonneg,
+            },
+            Some(r) => Range {
+                max_abs: r.max_abs.max(b),
+                nonneg: r.nonneg && nonneg,
+            },
+        });
+    }
+
+    pub fn get(&self, reg: RegId) -> Option<Range> {
+        self.0[reg.index()]
+    }
+
+    /// Whether every computed register's range fits its format.
+    pub fn all_fit(&self, f: &rtl_model::config::Formats) -> bool {
+        RegId::ALL
+            .iter()
+            .all(|&r| self.get(r).map_or(true, |range| range.fits(f.get(r))))
+    }
+}
+
+/// Every register's value range (see [`Ranges`]).
+pub fn value_ranges(
+    cfg: &DatapathConfig,
+    env: &FloatEnvelope,
+    max_angle_deg: f64,
+    max_len: u32,
+) -> Ranges {
+    analyse(cfg, env, max_angle_deg, max_len).0
+}
+
 /// The bound on `err_vec` (+∞ where a register may overflow).
 pub fn bound_err_vec(
     cfg: &DatapathConfig,
@@ -103,37 +162,49 @@ pub fn bound_err_vec(
     max_angle_deg: f64,
     max_len: u32,
 ) -> f64 {
+    let (ranges, worst) = analyse(cfg, env, max_angle_deg, max_len);
+    if !worst.is_finite() || !ranges.all_fit(&cfg.formats) {
+        return f64::INFINITY;
+    }
+    3f64.sqrt() * worst + env.err_vec
+}
+
+/// The value range of every register and the worst per-component error of N (+∞ where the
+/// analysis breaks down: r may reach −1 under the exact h).
+fn analyse(cfg: &DatapathConfig, env: &FloatEnvelope, max_angle_deg: f64, max_len: u32) -> (Ranges, f64) {
     let f = &cfg.formats;
     let rnd = cfg.rounding;
-    let mut ok = true;
+    let mut need = Ranges([None; NREG]);
     let e_in = eps(f.input, FROM_F64, Rounding::Even);
-    ok &= fits(f.input, 1.0 + e_in, false);
+    need.note(RegId::In, 1.0 + e_in, false);
     let e_r = 2.0 * 3f64.sqrt() * e_in + 3.0 * e_in * e_in + eps(f.r, 2 * f.input.frac(), rnd);
-    ok &= fits(f.r, 1.0 + e_r, false);
+    need.note(RegId::R, 1.0 + e_r, false);
     let e_s = 2.0 * e_in + eps(f.s, f.input.frac(), rnd);
-    ok &= fits(f.s, 2.0 + e_s, false);
+    need.note(RegId::S, 2.0 + e_s, false);
 
     let e_h = match cfg.h.coefficients() {
         None => {
             let r_lo = max_angle_deg.to_radians().cos() - e_r;
             if r_lo <= -1.0 {
-                return f64::INFINITY;
+                need.note(RegId::H, f64::INFINITY, true);
+                return (need, f64::INFINITY);
             }
             let slope = (2.0 * (1.0 + r_lo)).powf(-1.5);
             let e = slope * e_r + eps(f.h, FROM_F64, rnd) + 1e-15;
-            ok &= fits(f.h, (2.0 * (1.0 + r_lo)).powf(-0.5) + e, true);
+            need.note(RegId::H, (2.0 * (1.0 + r_lo)).powf(-0.5) + e, true);
             e
         }
         Some(c) => {
             let e_c = eps(f.coef, FROM_F64, Rounding::Even);
-            ok &= c.iter().all(|&x| fits(f.coef, x.abs() + e_c, false));
+            let c_max = c.iter().fold(0.0f64, |m, &x| m.max(x.abs()));
+            need.note(RegId::Coef, c_max + e_c, false);
             let n = c.len() - 1;
             let (mut acc, mut e_acc, mut fr_acc) = (c[n].abs(), e_c, f.coef.frac());
             for j in 0..n {
                 let src = (fr_acc + f.r.frac()).max(f.coef.frac());
                 let e = acc * e_r + e_acc + e_acc * e_r + e_c + eps(f.h, src, rnd);
                 acc += c[n - 1 - j].abs();
-                ok &= fits(f.h, acc + e, false);
+                need.note(RegId::H, acc + e, false);
                 e_acc = e;
                 fr_acc = f.h.frac();
             }
@@ -144,15 +215,15 @@ pub fn bound_err_vec(
     let e_k = 4.0 * e_h;
     let src_g = (f.h.frac() - 2).max(0) + f.s.frac();
     let e_g = env.k_max * e_s + 2.0 * e_k + e_k * e_s + eps(f.g, src_g, rnd);
-    ok &= fits(f.g, env.g_max + e_g, false);
+    need.note(RegId::G, env.g_max + e_g, false);
     let p_max = env.chord_max + env.g_max;
     let e_p = 2.0 * e_in + e_g + eps(f.p, f.input.frac().max(f.g.frac()), rnd);
-    ok &= fits(f.p, p_max + e_p, false);
+    need.note(RegId::P, p_max + e_p, false);
     let e_q = e_in + eps(f.q, f.input.frac(), rnd);
-    ok &= fits(f.q, 1.0 + e_q, false);
+    need.note(RegId::Q, 1.0 + e_q, false);
     let e_dt = eps(f.dt, FROM_F64, rnd);
     if max_len >= 2 {
-        ok &= fits(f.dt, 1.0 + e_dt, true);
+        need.note(RegId::Dt, 1.0 + e_dt, true);
     }
 
     let mut worst = e_q + eps(f.n, f.q.frac(), rnd); // a span of one pixel
@@ -167,8 +238,8 @@ pub fn bound_err_vec(
         let src_d = f.g.frac() + 2 * f.dt.frac() - 1;
         let e_d = 2.0 * (e_gd * (delta + e_dt) + env.g_max * delta * e_dt) + eps(f.d, src_d, rnd);
         // W0 and D are computed under either iteration method, so either may overflow.
-        ok &= fits(f.w, (env.chord_max + env.g_max) * delta + e_w0, false);
-        ok &= fits(f.d, 2.0 * env.g_max * delta * delta + e_d, false);
+        need.note(RegId::W, (env.chord_max + env.g_max) * delta + e_w0, false);
+        need.note(RegId::D, 2.0 * env.g_max * delta * delta + e_d, false);
         let e_n = match cfg.iter {
             IterMethod::Fdiff => {
                 let e_wd = eps(f.w, f.w.frac().max(f.d.frac()), rnd);
@@ -182,29 +253,26 @@ pub fn bound_err_vec(
                 // update (j = len − 1, after the last pixel) reaches t = 1 + δ/2.
                 let w_max =
                     (env.chord_max + env.g_max * (1.0 + delta)) * delta + e_w0 + k * (e_d + e_wd);
-                ok &= fits(f.w, w_max, false);
+                need.note(RegId::W, w_max, false);
                 e_n
             }
             IterMethod::Horner => {
                 let e_t = k * e_dt + eps(f.t, f.dt.frac(), rnd);
-                ok &= fits(f.t, 1.0 + e_t, true);
+                need.note(RegId::T, 1.0 + e_t, true);
                 let e_a = env.g_max * e_t
                     + e_g * (1.0 + e_t)
                     + e_p
                     + eps(f.a, (f.g.frac() + f.t.frac()).max(f.p.frac()), rnd);
                 let a_max = env.g_max + p_max;
-                ok &= fits(f.a, a_max + e_a, false);
+                need.note(RegId::A, a_max + e_a, false);
                 a_max * e_t
                     + e_a * (1.0 + e_t)
                     + e_q
                     + eps(f.n, (f.a.frac() + f.t.frac()).max(f.q.frac()), rnd)
             }
         };
-        ok &= fits(f.n, env.n_max + e_n, false);
+        need.note(RegId::N, env.n_max + e_n, false);
         worst = worst.max(e_n);
     }
-    if !ok {
-        return f64::INFINITY;
-    }
-    3f64.sqrt() * worst + env.err_vec
+    (need, worst)
 }

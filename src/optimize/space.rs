@@ -1,0 +1,111 @@
+//! The search space: the fraction bits of the free registers. Everything else about a design
+//! point (methods, modes, max_len, the fixed registers' formats) comes from the base design.
+//!
+//! **Integer bits come from ranges, not from the workload.** For fraction bits `F` a free
+//! register gets the narrowest format of `F` fraction bits that holds every value the register
+//! can take for any legal input of the unit — unit vectors in `in`, spans of 1 ..= max_len
+//! pixels at angles up to the workload's ψmax (so r ∈ [cos ψmax, 1], the h method's range) —
+//! as the analytic bound's range analysis ([`crate::sweep::bound::value_ranges`]) gives it,
+//! and is unsigned where that range is never negative. The ranges include each register's
+//! worst-case error, which depends on the fraction bits, so they are recomputed for every
+//! point. The optimizer never moves integer bits on its own.
+
+use super::cost::{cost, CostModel};
+use crate::sweep::bound::{value_ranges, FloatEnvelope, Range};
+use rtl_model::config::{DatapathConfig, RegId, NREG};
+use rtl_model::fixed_point::Format;
+
+/// Fraction bits per register, indexed by [`RegId::index`] (only the free ones are read).
+pub type Fracs = [i32; NREG];
+
+/// Fewest fraction bits a free register may have.
+pub const MIN_FRAC: i32 = 0;
+
+/// The space the search walks.
+#[derive(Clone, Debug)]
+pub struct Space {
+    /// Methods, modes, max_len, and the formats of the registers that are not free.
+    pub base: DatapathConfig,
+    /// The registers whose fraction bits the search moves, in [`RegId::ALL`] order.
+    pub free: Vec<RegId>,
+    pub env: FloatEnvelope,
+    pub max_angle_deg: f64,
+    pub cost: CostModel,
+}
+
+/// Every register's fraction bits in `cfg`.
+pub fn fracs_of(cfg: &DatapathConfig) -> Fracs {
+    let mut f = [0; NREG];
+    for r in RegId::ALL {
+        f[r.index()] = cfg.formats.get(r).frac();
+    }
+    f
+}
+
+/// The narrowest format with `frac` fraction bits that holds `range`.
+pub fn narrowest(range: Range, frac: i32) -> Option<Format> {
+    let signed = !range.nonneg;
+    (1..=64).find_map(|w| {
+        Format::new(signed, w, frac)
+            .ok()
+            .filter(|f| range.fits(*f))
+    })
+}
+
+impl Space {
+    /// The design point with these fraction bits in the free registers and their integer bits
+    /// from the ranges; `None` if it cannot be built (a range unbounded, a width past 64 bits,
+    /// an intermediate past the model's 128 bits, or another validation failure).
+    pub fn design(&self, fracs: &Fracs) -> Option<DatapathConfig> {
+        let mut cfg = self.base.clone();
+        // A provisional format per free register: the range analysis reads fraction bits only.
+        for &r in &self.free {
+            let fr = fracs[r.index()];
+            if fr < MIN_FRAC {
+                return None;
+            }
+            cfg.formats
+                .set(r, Format::new(true, (fr + 8).clamp(1, 64) as u32, fr).ok()?);
+        }
+        let ranges = value_ranges(&cfg, &self.env, self.max_angle_deg, cfg.max_len);
+        for &r in &self.free {
+            cfg.formats
+                .set(r, narrowest(ranges.get(r)?, fracs[r.index()])?);
+        }
+        cfg.validate().ok()?;
+        Some(cfg)
+    }
+
+    pub fn cost_of(&self, cfg: &DatapathConfig) -> u64 {
+        cost(self.cost, cfg)
+    }
+}
+
+/// The registers a design point computes and pays for: those the range analysis covers and
+/// whose width changes the cost (under `fdiff` not t and A, under `horner` not W and D, under
+/// `exact` not coef).
+pub fn sized_registers(
+    cfg: &DatapathConfig,
+    env: &FloatEnvelope,
+    max_angle_deg: f64,
+    model: CostModel,
+) -> Vec<RegId> {
+    let ranges = value_ranges(cfg, env, max_angle_deg, cfg.max_len);
+    let base = cost(model, cfg);
+    RegId::ALL
+        .into_iter()
+        .filter(|&r| {
+            if ranges.get(r).is_none() {
+                return false;
+            }
+            let f = cfg.formats.get(r);
+            let w = if f.width() < 64 { f.width() + 1 } else { f.width() - 1 };
+            let mut c = cfg.clone();
+            match f.with_width(w) {
+                Ok(g) => c.formats.set(r, g),
+                Err(_) => return false,
+            }
+            cost(model, &c) != base
+        })
+        .collect()
+}
