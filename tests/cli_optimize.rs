@@ -77,3 +77,118 @@ fn greedy_is_near_the_exhaustive_optimum() {
         assert!(g <= 0.05, "greedy more than 5 % above the optimum: {g}");
     }
 }
+
+/// A small optimize run (about a second).
+fn small_args(extra: &[&str]) -> Vec<String> {
+    let mut v: Vec<String> = [
+        "optimize",
+        "--spans",
+        "200",
+        "--max-len",
+        "32",
+        "--h",
+        "exact",
+        "-q",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    v.extend(extra.iter().map(|s| s.to_string()));
+    v
+}
+
+fn run_small(extra: &[&str]) -> std::process::Output {
+    let args = small_args(extra);
+    let refs: Vec<&str> = args.iter().map(|s| s.as_str()).collect();
+    spanshade(&refs)
+}
+
+fn json(o: &std::process::Output) -> serde_json::Value {
+    assert!(o.status.success(), "{}", common::stderr(o));
+    serde_json::from_str(&stdout(o)).expect("JSON output")
+}
+
+#[test]
+fn the_answer_loads_with_config_and_measures_the_same_through_sweep() {
+    let dir = tempfile::tempdir().unwrap();
+    let toml = dir.path().join("opt.toml");
+    let toml_s = toml.to_str().unwrap();
+    let doc = json(&run_small(&["--format", "json", "--output", toml_s]));
+    let s = &doc["summary"];
+    let f = |k: &str| s[k].as_f64().unwrap_or_else(|| panic!("{k} in {s}"));
+    assert!(f("search_max_lsb8") <= 1.0 && f("validation_max_lsb8") <= 1.0, "{s}");
+    assert!(f("cost") < f("uniform_cost"), "{s}");
+    assert!(f("cost") <= f("start_cost"), "{s}");
+    assert!(f("floor_error") <= f("search_max_lsb8"), "{s}");
+    // Every register it pays for is reported, with its bits saved against the uniform answer.
+    let regs = doc["registers"].as_array().unwrap();
+    for name in ["in", "r", "h", "S", "G", "P", "Q", "dt", "W", "D", "N"] {
+        let row = regs
+            .iter()
+            .find(|r| r["register"] == name)
+            .unwrap_or_else(|| panic!("{name} in {regs:?}"));
+        let (fmt, uni): (rtl_model::fixed_point::Format, rtl_model::fixed_point::Format) = (
+            row["format"].as_str().unwrap().parse().unwrap(),
+            row["uniform_format"].as_str().unwrap().parse().unwrap(),
+        );
+        assert_eq!(
+            row["bits_saved"].as_i64().unwrap(),
+            uni.width() as i64 - fmt.width() as i64
+        );
+    }
+    // The file is a design point every command loads, and the sweep measures it identically.
+    let o = spanshade(&[
+        "sweep", "--config", toml_s, "--spans", "200", "--max-len", "32", "--format", "json",
+        "-q",
+    ]);
+    let rows = json(&o);
+    let row = &rows[0];
+    assert_eq!(row["max_err_lsb8"].as_f64(), s["search_max_lsb8"].as_f64());
+    assert_eq!(row["cost_bits"].as_u64(), s["cost"].as_u64());
+    assert_eq!(row["overflows"].as_u64(), Some(0));
+    assert_eq!(doc["config"].as_str().unwrap().trim(), {
+        let text = std::fs::read_to_string(&toml).unwrap();
+        let cfg = DatapathConfig::from_toml_str(&text).unwrap();
+        cfg.to_toml_string().trim().to_string()
+    });
+    let o = spanshade(&["config", "--config", toml_s]);
+    assert!(o.status.success(), "{}", common::stderr(&o));
+}
+
+#[test]
+fn an_angle_target_is_met_on_both_workloads() {
+    let doc = json(&run_small(&["--target-ang-deg", "0.2", "--format", "json"]));
+    let s = &doc["summary"];
+    assert!(s["search_max_ang_deg"].as_f64().unwrap() <= 0.2, "{s}");
+    assert!(s["validation_max_ang_deg"].as_f64().unwrap() <= 0.2, "{s}");
+}
+
+#[test]
+fn the_answer_is_the_same_at_any_thread_count() {
+    let a = run_small(&["--format", "csv", "-j", "1"]);
+    let b = run_small(&["--format", "csv", "-j", "2"]);
+    assert!(a.status.success(), "{}", common::stderr(&a));
+    assert_eq!(stdout(&a), stdout(&b));
+    assert!(stdout(&a).starts_with("register,free,format,uniform_format,bits_saved"));
+}
+
+#[test]
+fn bad_inputs_get_a_clear_error() {
+    let fails = |extra: &[&str], needle: &str| {
+        let args = small_args(extra);
+        let refs: Vec<&str> = args.iter().map(|s| s.as_str()).collect();
+        assert_fails_naming(&refs, 2, needle);
+    };
+    fails(&["--target-lsb8", "0.1"], "below the error floor");
+    fails(&["--target-lsb8", "250"], "nothing to optimize");
+    fails(&["--fmt", "N=s3f2"], "overflows");
+    fails(&["--target-lsb8", "1", "--target-ang-deg", "0.1"], "cannot be used with");
+    fails(&["--target-lsb8", "0"], "--target-lsb8 0");
+    fails(&["--free", "t"], "--free t");
+    fails(&["--free", "W,w"], "twice");
+    fails(&["--free", "Z"], "unknown register");
+    fails(&["--fmt", "W=s30f26", "--free", "W"], "--fmt W");
+    fails(&["--validate-seed", "1"], "--validate-seed 1");
+    fails(&["--validate-spans", "0"], "--validate-spans 0");
+    fails(&["--unit-max-len", "16"], "--unit-max-len 16");
+}
