@@ -12,7 +12,7 @@
 
 use super::cost::{cost, CostModel};
 use crate::sweep::bound::{value_ranges, FloatEnvelope, Range};
-use rtl_model::config::{DatapathConfig, RegId, NREG};
+use rtl_model::config::{DatapathConfig, RegId, NREG, REGISTERS};
 use rtl_model::fixed_point::Format;
 
 /// Fraction bits per register, indexed by [`RegId::index`] (only the free ones are read).
@@ -81,9 +81,9 @@ impl Space {
     }
 }
 
-/// The registers a design point computes and pays for: those the range analysis covers and
-/// whose width changes the cost (under `fdiff` not t and A, under `horner` not W and D, under
-/// `exact` not coef).
+/// The registers a design point uses (the register table's `uses`), that the range analysis
+/// covers and whose width changes the cost: under `fdiff` not t and A, under `horner` not W
+/// and D, under `exact` not coef.
 pub fn sized_registers(
     cfg: &DatapathConfig,
     env: &FloatEnvelope,
@@ -92,8 +92,10 @@ pub fn sized_registers(
 ) -> Vec<RegId> {
     let ranges = value_ranges(cfg, env, max_angle_deg, cfg.max_len);
     let base = cost(model, cfg);
-    RegId::ALL
-        .into_iter()
+    REGISTERS
+        .iter()
+        .filter(|reg| reg.uses.by(&cfg.h, cfg.iter))
+        .map(|reg| reg.id)
         .filter(|&r| {
             if ranges.get(r).is_none() {
                 return false;

@@ -141,7 +141,7 @@ impl Ranges {
     pub fn all_fit(&self, f: &rtl_model::config::Formats) -> bool {
         RegId::ALL
             .iter()
-            .all(|&r| self.get(r).map_or(true, |range| range.fits(f.get(r))))
+            .all(|&r| self.get(r).map_or(true, |range| range.fits(f[r])))
     }
 }
 
@@ -171,15 +171,22 @@ pub fn bound_err_vec(
 
 /// The value range of every register and the worst per-component error of N (+∞ where the
 /// analysis breaks down: r may reach −1 under the exact h).
-fn analyse(cfg: &DatapathConfig, env: &FloatEnvelope, max_angle_deg: f64, max_len: u32) -> (Ranges, f64) {
+fn analyse(
+    cfg: &DatapathConfig,
+    env: &FloatEnvelope,
+    max_angle_deg: f64,
+    max_len: u32,
+) -> (Ranges, f64) {
     let f = &cfg.formats;
     let rnd = cfg.rounding;
     let mut need = Ranges([None; NREG]);
-    let e_in = eps(f.input, FROM_F64, Rounding::Even);
+    let e_in = eps(f[RegId::In], FROM_F64, Rounding::Even);
     need.note(RegId::In, 1.0 + e_in, false);
-    let e_r = 2.0 * 3f64.sqrt() * e_in + 3.0 * e_in * e_in + eps(f.r, 2 * f.input.frac(), rnd);
+    let e_r = 2.0 * 3f64.sqrt() * e_in
+        + 3.0 * e_in * e_in
+        + eps(f[RegId::R], 2 * f[RegId::In].frac(), rnd);
     need.note(RegId::R, 1.0 + e_r, false);
-    let e_s = 2.0 * e_in + eps(f.s, f.input.frac(), rnd);
+    let e_s = 2.0 * e_in + eps(f[RegId::S], f[RegId::In].frac(), rnd);
     need.note(RegId::S, 2.0 + e_s, false);
 
     let e_h = match cfg.h.coefficients() {
@@ -190,62 +197,70 @@ fn analyse(cfg: &DatapathConfig, env: &FloatEnvelope, max_angle_deg: f64, max_le
                 return (need, f64::INFINITY);
             }
             let slope = (2.0 * (1.0 + r_lo)).powf(-1.5);
-            let e = slope * e_r + eps(f.h, FROM_F64, rnd) + 1e-15;
+            let e = slope * e_r + eps(f[RegId::H], FROM_F64, rnd) + 1e-15;
             need.note(RegId::H, (2.0 * (1.0 + r_lo)).powf(-0.5) + e, true);
             e
         }
         Some(c) => {
-            let e_c = eps(f.coef, FROM_F64, Rounding::Even);
+            let e_c = eps(f[RegId::Coef], FROM_F64, Rounding::Even);
             let c_max = c.iter().fold(0.0f64, |m, &x| m.max(x.abs()));
             need.note(RegId::Coef, c_max + e_c, false);
             let n = c.len() - 1;
-            let (mut acc, mut e_acc, mut fr_acc) = (c[n].abs(), e_c, f.coef.frac());
+            let (mut acc, mut e_acc, mut fr_acc) = (c[n].abs(), e_c, f[RegId::Coef].frac());
             for j in 0..n {
-                let src = (fr_acc + f.r.frac()).max(f.coef.frac());
-                let e = acc * e_r + e_acc + e_acc * e_r + e_c + eps(f.h, src, rnd);
+                let src = (fr_acc + f[RegId::R].frac()).max(f[RegId::Coef].frac());
+                let e = acc * e_r + e_acc + e_acc * e_r + e_c + eps(f[RegId::H], src, rnd);
                 acc += c[n - 1 - j].abs();
                 need.note(RegId::H, acc + e, false);
                 e_acc = e;
-                fr_acc = f.h.frac();
+                fr_acc = f[RegId::H].frac();
             }
             e_acc
         }
     };
 
     let e_k = 4.0 * e_h;
-    let src_g = (f.h.frac() - 2).max(0) + f.s.frac();
-    let e_g = env.k_max * e_s + 2.0 * e_k + e_k * e_s + eps(f.g, src_g, rnd);
+    let src_g = (f[RegId::H].frac() - 2).max(0) + f[RegId::S].frac();
+    let e_g = env.k_max * e_s + 2.0 * e_k + e_k * e_s + eps(f[RegId::G], src_g, rnd);
     need.note(RegId::G, env.g_max + e_g, false);
     let p_max = env.chord_max + env.g_max;
-    let e_p = 2.0 * e_in + e_g + eps(f.p, f.input.frac().max(f.g.frac()), rnd);
+    let e_p = 2.0 * e_in
+        + e_g
+        + eps(
+            f[RegId::P],
+            f[RegId::In].frac().max(f[RegId::G].frac()),
+            rnd,
+        );
     need.note(RegId::P, p_max + e_p, false);
-    let e_q = e_in + eps(f.q, f.input.frac(), rnd);
+    let e_q = e_in + eps(f[RegId::Q], f[RegId::In].frac(), rnd);
     need.note(RegId::Q, 1.0 + e_q, false);
-    let e_dt = eps(f.dt, FROM_F64, rnd);
+    let e_dt = eps(f[RegId::Dt], FROM_F64, rnd);
     if max_len >= 2 {
         need.note(RegId::Dt, 1.0 + e_dt, true);
     }
 
-    let mut worst = e_q + eps(f.n, f.q.frac(), rnd); // a span of one pixel
+    let mut worst = e_q + eps(f[RegId::N], f[RegId::Q].frac(), rnd); // a span of one pixel
     for len in 2..=max_len.max(2) {
         let delta = 1.0 / (len - 1) as f64;
         let k = (len - 1) as f64;
         let e_gd = env.g_max * e_dt + e_g * delta + e_g * e_dt;
-        let src_w = (f.g.frac() + f.dt.frac()).max(f.p.frac()) + f.dt.frac();
+        let src_w = (f[RegId::G].frac() + f[RegId::Dt].frac()).max(f[RegId::P].frac())
+            + f[RegId::Dt].frac();
         let e_w0 = (e_gd + e_p) * (delta + e_dt)
             + (env.g_max * delta + p_max) * e_dt
-            + eps(f.w, src_w, rnd);
-        let src_d = f.g.frac() + 2 * f.dt.frac() - 1;
-        let e_d = 2.0 * (e_gd * (delta + e_dt) + env.g_max * delta * e_dt) + eps(f.d, src_d, rnd);
+            + eps(f[RegId::W], src_w, rnd);
+        let src_d = f[RegId::G].frac() + 2 * f[RegId::Dt].frac() - 1;
+        let e_d =
+            2.0 * (e_gd * (delta + e_dt) + env.g_max * delta * e_dt) + eps(f[RegId::D], src_d, rnd);
         // W0 and D are computed under either iteration method, so either may overflow.
         need.note(RegId::W, (env.chord_max + env.g_max) * delta + e_w0, false);
         need.note(RegId::D, 2.0 * env.g_max * delta * delta + e_d, false);
         let e_n = match cfg.iter {
             IterMethod::Fdiff => {
-                let e_wd = eps(f.w, f.w.frac().max(f.d.frac()), rnd);
-                let e_nw = eps(f.n, f.n.frac().max(f.w.frac()), rnd);
+                let e_wd = eps(f[RegId::W], f[RegId::W].frac().max(f[RegId::D].frac()), rnd);
+                let e_nw = eps(f[RegId::N], f[RegId::N].frac().max(f[RegId::W].frac()), rnd);
                 let e_n = e_q
-                    + eps(f.n, f.q.frac(), rnd)
+                    + eps(f[RegId::N], f[RegId::Q].frac(), rnd)
                     + k * e_w0
                     + k * (k - 1.0) / 2.0 * (e_d + e_wd)
                     + k * e_nw;
@@ -257,18 +272,26 @@ fn analyse(cfg: &DatapathConfig, env: &FloatEnvelope, max_angle_deg: f64, max_le
                 e_n
             }
             IterMethod::Horner => {
-                let e_t = k * e_dt + eps(f.t, f.dt.frac(), rnd);
+                let e_t = k * e_dt + eps(f[RegId::T], f[RegId::Dt].frac(), rnd);
                 need.note(RegId::T, 1.0 + e_t, true);
                 let e_a = env.g_max * e_t
                     + e_g * (1.0 + e_t)
                     + e_p
-                    + eps(f.a, (f.g.frac() + f.t.frac()).max(f.p.frac()), rnd);
+                    + eps(
+                        f[RegId::A],
+                        (f[RegId::G].frac() + f[RegId::T].frac()).max(f[RegId::P].frac()),
+                        rnd,
+                    );
                 let a_max = env.g_max + p_max;
                 need.note(RegId::A, a_max + e_a, false);
                 a_max * e_t
                     + e_a * (1.0 + e_t)
                     + e_q
-                    + eps(f.n, (f.a.frac() + f.t.frac()).max(f.q.frac()), rnd)
+                    + eps(
+                        f[RegId::N],
+                        (f[RegId::A].frac() + f[RegId::T].frac()).max(f[RegId::Q].frac()),
+                        rnd,
+                    )
             }
         };
         need.note(RegId::N, env.n_max + e_n, false);
