@@ -56,7 +56,10 @@ fn gap(free: [RegId; 3], target: f64) -> f64 {
         .unwrap()
         .expect("the start design is in the space");
     assert!(ev.meets(&best));
-    assert!(best.cost <= greedy.cost, "the optimum is no dearer than any point");
+    assert!(
+        best.cost <= greedy.cost,
+        "the optimum is no dearer than any point"
+    );
     let gap = (greedy.cost - best.cost) as f64 / best.cost as f64;
     eprintln!(
         "free {free:?}, target {target} levels: greedy {} bits, exhaustive optimum {} bits ({:+.2} %), {} points measured",
@@ -116,7 +119,10 @@ fn the_answer_loads_with_config_and_measures_the_same_through_sweep() {
     let doc = json(&run_small(&["--format", "json", "--output", toml_s]));
     let s = &doc["summary"];
     let f = |k: &str| s[k].as_f64().unwrap_or_else(|| panic!("{k} in {s}"));
-    assert!(f("search_max_lsb8") <= 1.0 && f("validation_max_lsb8") <= 1.0, "{s}");
+    assert!(
+        f("search_max_lsb8") <= 1.0 && f("validation_max_lsb8") <= 1.0,
+        "{s}"
+    );
     assert!(f("cost") < f("uniform_cost"), "{s}");
     assert!(f("cost") <= f("start_cost"), "{s}");
     assert!(f("floor_error") <= f("search_max_lsb8"), "{s}");
@@ -127,7 +133,10 @@ fn the_answer_loads_with_config_and_measures_the_same_through_sweep() {
             .iter()
             .find(|r| r["register"] == name)
             .unwrap_or_else(|| panic!("{name} in {regs:?}"));
-        let (fmt, uni): (rtl_model::fixed_point::Format, rtl_model::fixed_point::Format) = (
+        let (fmt, uni): (
+            rtl_model::fixed_point::Format,
+            rtl_model::fixed_point::Format,
+        ) = (
             row["format"].as_str().unwrap().parse().unwrap(),
             row["uniform_format"].as_str().unwrap().parse().unwrap(),
         );
@@ -138,7 +147,15 @@ fn the_answer_loads_with_config_and_measures_the_same_through_sweep() {
     }
     // The file is a design point every command loads, and the sweep measures it identically.
     let o = spanshade(&[
-        "sweep", "--config", toml_s, "--spans", "200", "--max-len", "32", "--format", "json",
+        "sweep",
+        "--config",
+        toml_s,
+        "--spans",
+        "200",
+        "--max-len",
+        "32",
+        "--format",
+        "json",
         "-q",
     ]);
     let rows = json(&o);
@@ -182,7 +199,10 @@ fn bad_inputs_get_a_clear_error() {
     fails(&["--target-lsb8", "0.1"], "below the error floor");
     fails(&["--target-lsb8", "250"], "nothing to optimize");
     fails(&["--fmt", "N=s3f2"], "overflows");
-    fails(&["--target-lsb8", "1", "--target-ang-deg", "0.1"], "cannot be used with");
+    fails(
+        &["--target-lsb8", "1", "--target-ang-deg", "0.1"],
+        "cannot be used with",
+    );
     fails(&["--target-lsb8", "0"], "--target-lsb8 0");
     fails(&["--free", "t"], "--free t");
     fails(&["--free", "W,w"], "twice");

@@ -316,12 +316,7 @@ pub fn optimize(
         })
         .collect::<anyhow::Result<_>>()?;
 
-    let bound = bound_err_vec(
-        &best.cfg,
-        &space.env,
-        space.max_angle_deg,
-        best.cfg.max_len,
-    );
+    let bound = bound_err_vec(&best.cfg, &space.env, space.max_angle_deg, best.cfg.max_len);
     let pairs = |v: &[(RegId, RegId)]| {
         v.iter()
             .map(|(i, j)| format!("+{i}/-{j}"))
@@ -362,8 +357,5 @@ pub fn optimize(
 }
 
 fn names(regs: &[RegId]) -> String {
-    regs.iter()
-        .map(|r| r.name())
-        .collect::<Vec<_>>()
-        .join(" ")
+    regs.iter().map(|r| r.name()).collect::<Vec<_>>().join(" ")
 }

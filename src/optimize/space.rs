@@ -45,11 +45,7 @@ pub fn fracs_of(cfg: &DatapathConfig) -> Fracs {
 /// The narrowest format with `frac` fraction bits that holds `range`.
 pub fn narrowest(range: Range, frac: i32) -> Option<Format> {
     let signed = !range.nonneg;
-    (1..=64).find_map(|w| {
-        Format::new(signed, w, frac)
-            .ok()
-            .filter(|f| range.fits(*f))
-    })
+    (1..=64).find_map(|w| Format::new(signed, w, frac).ok().filter(|f| range.fits(*f)))
 }
 
 impl Space {
@@ -101,7 +97,11 @@ pub fn sized_registers(
                 return false;
             }
             let f = cfg.formats.get(r);
-            let w = if f.width() < 64 { f.width() + 1 } else { f.width() - 1 };
+            let w = if f.width() < 64 {
+                f.width() + 1
+            } else {
+                f.width() - 1
+            };
             let mut c = cfg.clone();
             match f.with_width(w) {
                 Ok(g) => c.formats.set(r, g),

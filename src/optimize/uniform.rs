@@ -84,7 +84,8 @@ pub fn scan(
     let floor_m = metric(target, &floor);
     let on_floor = (0..points.len())
         .find(|&i| {
-            ok(&points[i]) && metric(target, &points[i].stats) - floor_m <= FLOOR_SHARE * limit(target)
+            ok(&points[i])
+                && metric(target, &points[i].stats) - floor_m <= FLOOR_SHARE * limit(target)
         })
         .or_else(|| {
             (0..points.len())

@@ -29,7 +29,9 @@ pub fn validate(
     let mut added = Vec::new();
     loop {
         let s = search.eval(&fracs)?.expect("a found point is buildable");
-        let v = validation.eval(&fracs)?.expect("a found point is buildable");
+        let v = validation
+            .eval(&fracs)?
+            .expect("a found point is buildable");
         if search.meets(&s) && validation.meets(&v) {
             return Ok(Validated {
                 search: s,

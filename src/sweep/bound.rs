@@ -122,10 +122,7 @@ impl Ranges {
         let slot = &mut self.0[reg.index()];
         let b = if bound.is_nan() { f64::INFINITY } else { bound };
         *slot = Some(match *slot {
-            None => Range {
-                max_abs: b,
-                nonneg,
-            },
+            None => Range { max_abs: b, nonneg },
             Some(r) => Range {
                 max_abs: r.max_abs.max(b),
                 nonneg: r.nonneg && nonneg,
