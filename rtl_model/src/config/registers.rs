@@ -41,7 +41,8 @@
 //! assert_eq!(columns, ["fmt_N", "fmt_W", "fmt_D"]);
 //! ```
 
-use super::{HMethod, IterMethod};
+use super::h_method::HMethod;
+use super::iter_method::IterMethod;
 
 /// One word, or three (x, y, z) computed alike.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
