@@ -1,6 +1,7 @@
 //! `spanshade span`: one span through the datapath, every pixel beside slerp.
 
 use crate::design::DesignArgs;
+use crate::output::stdout::note_raw;
 use crate::output::{render, OutputFormat};
 use crate::span_report::run_one;
 use crate::workload::one_span;
@@ -30,7 +31,7 @@ pub fn run(a: SpanArgs) -> anyhow::Result<()> {
     let cfg = a.design.resolve()?;
     let span = one_span(&a.nl, &a.np, a.len, &cfg.h)?;
     for note in &span.notes {
-        eprintln!("{note}");
+        crate::output::stdout::note(note);
     }
     let dp = Datapath::new(cfg).map_err(|e| anyhow!("design point: {e}"))?;
     let rep = run_one(&dp, &span.span)?;
@@ -54,11 +55,11 @@ pub fn run(a: SpanArgs) -> anyhow::Result<()> {
             super::print_bytes(&out)
         }
         OutputFormat::Csv => {
-            eprint!(
-                "{}",
-                String::from_utf8_lossy(&render(OutputFormat::Table, &rep.setup)?)
-            );
-            eprintln!("{summary}");
+            note_raw(&String::from_utf8_lossy(&render(
+                OutputFormat::Table,
+                &rep.setup,
+            )?));
+            crate::output::stdout::note(&summary);
             super::print_bytes(&render(OutputFormat::Csv, &rep.pixels)?)
         }
         OutputFormat::Json => {

@@ -2,6 +2,7 @@
 //! savefile beside it.
 
 use crate::design::DesignArgs;
+use crate::output::stdout::note;
 use crate::trace::write_trace;
 use crate::workload::args::WorkloadArgs;
 use crate::workload::{one_span, SpanF64, WorkloadKind};
@@ -56,7 +57,7 @@ pub fn run(a: TraceArgs) -> anyhow::Result<()> {
         (Some(nl), Some(np), Some(len)) => {
             let s = one_span(nl, np, len, &cfg.h)?;
             for note in &s.notes {
-                eprintln!("{note}");
+                crate::output::stdout::note(note);
             }
             vec![s.span]
         }
@@ -80,7 +81,7 @@ pub fn run(a: TraceArgs) -> anyhow::Result<()> {
         );
     }
     let sum = write_trace(&dp, &spans, a.max_cycles, &a.out)?;
-    eprintln!(
+    note(&format!(
         "{}: {} cycles, {} pixels, {} of {} spans done{}; savefile {}",
         a.out.display(),
         sum.cycles,
@@ -93,6 +94,6 @@ pub fn run(a: TraceArgs) -> anyhow::Result<()> {
             ""
         },
         a.out.with_extension("gtkw").display()
-    );
+    ));
     Ok(())
 }
