@@ -9,6 +9,7 @@ pub mod design;
 pub mod error;
 pub mod golden;
 pub mod metrics;
+pub mod optimize;
 pub mod output;
 pub mod paper;
 pub mod progress;

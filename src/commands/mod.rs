@@ -4,6 +4,7 @@ pub mod completions;
 pub mod config;
 pub mod golden;
 pub mod man;
+pub mod optimize;
 pub mod paper;
 pub mod quantize;
 pub mod span;
