@@ -267,11 +267,7 @@ fn execute(a: &SweepArgs, plan: &SweepPlan) -> anyhow::Result<()> {
         note_raw(&ans);
     }
     if let Some(p) = &a.plot {
-        let t = plan.target.and_then(|t| match t {
-            Target::Lsb8(x) => Some(x / 255.0),
-            Target::AngDeg(_) => None,
-        });
-        plot::plot(p, &rows, t)?;
+        plot::plot(p, &rows, plan.target)?;
     }
     Ok(())
 }
