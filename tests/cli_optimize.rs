@@ -61,13 +61,13 @@ fn gap(free: [RegId; 3], target: f64) -> f64 {
         "the optimum is no dearer than any point"
     );
     let gap = (greedy.cost - best.cost) as f64 / best.cost as f64;
-    eprintln!(
+    spanshade::output::stdout::note(&format!(
         "free {free:?}, target {target} levels: greedy {} bits, exhaustive optimum {} bits ({:+.2} %), {} points measured",
         greedy.cost,
         best.cost,
         100.0 * gap,
         ev.evaluated()
-    );
+    ));
     gap
 }
 

@@ -1,10 +1,11 @@
 //! `spanshade optimize`: the cheapest per-register word widths that meet an error target.
 
-use crate::atomic_file::{check_writable, write_atomic};
 use crate::design::DesignArgs;
 use crate::optimize::cost::CostModel;
 use crate::optimize::report::{RegisterRow, Summary};
 use crate::optimize::{optimize, Outcome, Request, H_CANDIDATES};
+use crate::output::file::{check_writable, write_file};
+use crate::output::stdout::{note_raw, print};
 use crate::output::{human_f64, render, OutputFormat};
 use crate::progress::Progress;
 use crate::sweep::row::Target;
@@ -214,11 +215,11 @@ pub fn run(a: OptimizeArgs) -> anyhow::Result<()> {
             outcome.summary.uniform_frac,
             outcome.summary.uniform_cost
         );
-        write_atomic(p, file.as_bytes(), "--output")?;
+        write_file(p, "--output", file.as_bytes())?;
     }
-    super::print_bytes(&bytes)?;
+    print(&bytes)?;
     if a.format == OutputFormat::Csv && !a.quiet {
-        eprint!("{text}");
+        note_raw(&text);
     }
     Ok(())
 }
