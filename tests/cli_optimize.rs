@@ -170,6 +170,24 @@ fn the_answer_loads_with_config_and_measures_the_same_through_sweep() {
     });
     let o = spanshade(&["config", "--config", toml_s]);
     assert!(o.status.success(), "{}", common::stderr(&o));
+    // Integer bits come from ranges, not from the workload: a dense angle x length lattice up
+    // to the unit's limits never overflows the answer.
+    let o = spanshade(&[
+        "sweep",
+        "--config",
+        toml_s,
+        "--workload",
+        "grid",
+        "--spans",
+        "4000",
+        "--max-len",
+        "32",
+        "--format",
+        "json",
+        "-q",
+    ]);
+    let rows = json(&o);
+    assert_eq!(rows[0]["overflows"].as_u64(), Some(0), "{}", rows[0]);
 }
 
 #[test]

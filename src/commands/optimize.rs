@@ -172,7 +172,7 @@ pub fn run(a: OptimizeArgs) -> anyhow::Result<()> {
         let on_step = |s: crate::optimize::StepInfo| {
             progress.set_length(s.start_bits);
             progress.set_message(format!(
-                "optimize: step {}, {} points, cost {} bits; fraction bits removed",
+                "optimize: step {}, {} points, {} bits; frac bits removed",
                 s.steps, s.evaluated, s.cost
             ));
             progress.set(s.removed_bits);

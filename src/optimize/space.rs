@@ -111,3 +111,27 @@ pub fn sized_registers(
         })
         .collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_narrowest_format_holds_the_range_and_one_bit_less_does_not() {
+        let r = Range {
+            max_abs: 0.99,
+            nonneg: false,
+        };
+        assert_eq!(narrowest(r, 4).unwrap().to_string(), "s6f4");
+        let r = Range {
+            max_abs: 0.9,
+            nonneg: true,
+        };
+        assert_eq!(narrowest(r, 4).unwrap().to_string(), "u4f4");
+        let r = Range {
+            max_abs: f64::INFINITY,
+            nonneg: false,
+        };
+        assert_eq!(narrowest(r, 4), None);
+    }
+}
