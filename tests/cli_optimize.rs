@@ -8,18 +8,23 @@ use rtl_model::config::{DatapathConfig, HMethod, RegId};
 use spanshade::optimize::cost::CostModel;
 use spanshade::optimize::search::{descend, Evaluator};
 use spanshade::optimize::space::MIN_FRAC;
+use spanshade::optimize::validate::validate;
 use spanshade::optimize::{exhaustive, setup, Request};
 use spanshade::sweep::row::Target;
 use spanshade::workload::{Prepared, RandomWorkload};
 
-/// A small problem: three registers free, the rest fixed at the floor design.
-fn small(free: [RegId; 3], target: f64) -> (Request, Prepared) {
-    let w = Prepared::new(&RandomWorkload {
-        seed: 1,
-        spans: 300,
+fn workload(seed: u64, spans: usize) -> Prepared {
+    Prepared::new(&RandomWorkload {
+        seed,
+        spans,
         max_angle_deg: 30.0,
         max_len: 32,
-    });
+    })
+}
+
+/// A small problem: three registers free, the rest fixed at the floor design.
+fn small(free: [RegId; 3], target: f64) -> (Request, Prepared) {
+    let w = workload(1, 300);
     let base = DatapathConfig {
         max_len: 32,
         h: HMethod::Exact,
@@ -79,6 +84,39 @@ fn greedy_is_near_the_exhaustive_optimum() {
     for g in [g1, g2, g3] {
         assert!(g <= 0.05, "greedy more than 5 % above the optimum: {g}");
     }
+}
+
+#[test]
+fn an_overfitted_answer_is_repaired_until_the_validation_workload_passes() {
+    // 50 search spans are few: the descent's answer fails on 200 other spans.
+    let (mut req, _) = small([RegId::W, RegId::D, RegId::N], 1.0);
+    req.free = None;
+    let (w, v) = (workload(1, 50), workload(7, 200));
+    let set = setup(&req, &w).unwrap();
+    let ev = Evaluator::new(&set.space, req.target, &w);
+    let val = Evaluator::new(&set.space, req.target, &v);
+    let start = ev.eval(&set.ceiling).unwrap().unwrap();
+    let (found, _) = descend(&ev, start, &set.ceiling, &|_, _, _| {}).unwrap();
+    let found_v = val.eval(&found.fracs).unwrap().unwrap();
+    assert!(
+        ev.meets(&found) && !val.meets(&found_v),
+        "no overfitting to repair"
+    );
+    let fixed = validate(&ev, &val, found.clone(), &set.ceiling).unwrap();
+    assert!(ev.meets(&fixed.search) && val.meets(&fixed.validation));
+    // Only bits added, one per named repair, none past the start design.
+    let mut added = 0;
+    for r in &set.space.free {
+        let (a, b, c) = (
+            found.fracs[r.index()],
+            fixed.search.fracs[r.index()],
+            set.ceiling[r.index()],
+        );
+        assert!(a <= b && b <= c, "{r}: {a} -> {b} (start {c})");
+        added += b - a;
+    }
+    assert_eq!(added as usize, fixed.added.len());
+    assert!(fixed.search.cost > found.cost);
 }
 
 /// A small optimize run (about a second).
