@@ -1,7 +1,13 @@
 //! The GTKWave savefile written beside each trace, so that `gtkwave NAME.gtkw` opens it ready
-//! to read: signals grouped by stage, fixed-point registers as signed decimals with the binary
-//! point applied, N and the slerp reference as analog step curves with some height, the whole
-//! trace zoomed to fit.
+//! to read, at its own window size, without scrolling to what matters:
+//! * first the output: per component, N and slerp as analog step curves of equal height one
+//!   directly under the other (GTKWave cannot overlay two traces in one band, so they share an
+//!   edge instead), then the error against slerp as a curve and as values;
+//! * then control, the difference engine, setup and coefficients, grouped as the register table
+//!   groups them, fixed-point registers as signed decimals with the binary point applied;
+//! * the whole run zoomed to fit, and the primary marker on an output pixel, so that the names
+//!   column shows every signal's value there in full (per-pixel values are far too narrow to
+//!   print inside the waves at this zoom; click elsewhere to move the marker).
 
 use super::signals::{len_bits, register_signals, RegSignal, AXES};
 use super::vcd_observer::CLOCK_PERIOD_NS;
@@ -24,10 +30,15 @@ const GRP_END: u64 = 0x100_0000;
 const FPDECSHIFT: u64 = 0x4000_0000;
 
 /// Rows of extra height under each analog trace.
-const ANALOG_ROWS: usize = 5;
-/// Pixels of the wave area GTKWave 3.3.118 gets with `[size] 1600 1000` and 320 for names
-/// (`gtkwave::getWaveWidth`).
-const WAVE_PIXELS: f64 = 980.0;
+const ANALOG_ROWS: usize = 3;
+/// Width of the names column: a name and its value at the marker, in full.
+const SIGNALS_WIDTH: u32 = 470;
+/// Pixels of the wave area GTKWave 3.3.118 gets with `[size] 1600 1000`, the signal search tree
+/// closed and `SIGNALS_WIDTH` for names (`gtkwave::getWaveWidth`).
+const WAVE_PIXELS: f64 = 1050.0;
+/// Where the primary marker goes, as a fraction of the run: on an output pixel of a single span,
+/// near the error's first hump.
+const MARKER_AT: f64 = 0.4;
 /// GTKWave's zoom z shows 2^-z / ZOOM_UNITS time units per pixel (measured: its Zoom_Full
 /// gives z = -6.3606 for 400 ns in 980 pixels, and -7.7089 for 1020 ns).
 const ZOOM_UNITS: f64 = 201.0;
@@ -97,19 +108,50 @@ pub fn savefile(dp: &Datapath, vcd_name: &str, gtkw_name: &str, cycles: u64) -> 
     // Fit the whole run into the wave area, with a little room at the right.
     let end = ((cycles + 1) * CLOCK_PERIOD_NS) as f64 * 1.02;
     let zoom = -(end * ZOOM_UNITS / WAVE_PIXELS).log2();
-    let mut markers = format!("*{zoom:.6} -1");
+    // The marker mid-way between clock edges, where every register holds its value.
+    let edge = ((cycles as f64 * MARKER_AT).round() as u64).max(1);
+    let marker = edge * CLOCK_PERIOD_NS + CLOCK_PERIOD_NS / 2;
+    let mut markers = format!("*{zoom:.6} {marker}");
     for _ in 0..26 {
         markers.push_str(" -1");
     }
     s.line(&markers);
     s.line("[treeopen] spanshade.");
-    s.line("[signals_width] 320");
-    s.line("[sst_expanded] 1");
+    s.line(&format!("[signals_width] {SIGNALS_WIDTH}"));
+    s.line("[sst_expanded] 0");
     s.line("[sst_vpaned_height] 300");
     let signals = register_signals(dp);
     let path = |scope: &str, name: &str| format!("spanshade.{scope}.{name}");
     let vector =
         |sig: &RegSignal| format!("spanshade.{}.{}{}", sig.scope, sig.name, gtkwave_range(sig));
+    // Short titles: GTKWave right-aligns names to the longest title, and a long one would push
+    // the values at the marker out of the names column.
+    s.group("N and slerp (analog)", |s| {
+        for (c, sig) in signals
+            .iter()
+            .filter(|x| x.group == TraceGroup::Output)
+            .enumerate()
+        {
+            s.fixed(
+                &vector(sig),
+                sig.format.is_signed(),
+                sig.format.frac(),
+                ANALOG_STEP,
+            );
+            s.analog_height();
+            s.flags(REAL | ANALOG_STEP | RJUSTIFY);
+            s.line(&path("reference", &format!("ref_{}", AXES[c])));
+            s.analog_height();
+        }
+    });
+    s.group("error against slerp", |s| {
+        s.flags(REAL | ANALOG_STEP | RJUSTIFY);
+        s.line(&path("reference", "err_vec"));
+        s.analog_height();
+        s.flags(REAL | RJUSTIFY);
+        s.line(&path("reference", "err_vec"));
+        s.line(&path("reference", "err_ang_deg"));
+    });
     s.group("control", |s| {
         s.flags(BIN | RJUSTIFY);
         for n in [
@@ -130,12 +172,14 @@ pub fn savefile(dp: &Datapath, vcd_name: &str, gtkw_name: &str, cycles: u64) -> 
             s.line(&format!("{}[{}:0]", path("control", n), w - 1));
         }
     });
-    // One group per trace group of the register table, titled by its registers; the output
-    // is drawn as analog curves against slerp below.
-    for group in TraceGroup::ALL
+    // One group per trace group of the register table, titled by its registers, the per-pixel
+    // difference engine first.
+    let mut groups: Vec<TraceGroup> = TraceGroup::ALL
         .into_iter()
         .filter(|g| *g != TraceGroup::Output)
-    {
+        .collect();
+    groups.sort_by_key(|g| *g != TraceGroup::DifferenceEngine);
+    for group in groups {
         let members: Vec<&RegSignal> = signals.iter().filter(|x| x.group == group).collect();
         let mut regs: Vec<RegId> = members.iter().map(|m| m.reg).collect();
         regs.dedup();
@@ -149,32 +193,6 @@ pub fn savefile(dp: &Datapath, vcd_name: &str, gtkw_name: &str, cycles: u64) -> 
             }
         });
     }
-    s.group("output N (analog) against slerp", |s| {
-        for (c, sig) in signals
-            .iter()
-            .filter(|x| x.group == TraceGroup::Output)
-            .enumerate()
-        {
-            s.fixed(
-                &vector(sig),
-                sig.format.is_signed(),
-                sig.format.frac(),
-                ANALOG_STEP,
-            );
-            s.analog_height();
-            s.flags(REAL | ANALOG_STEP | RJUSTIFY);
-            s.line(&path("reference", &format!("ref_{}", AXES[c])));
-            s.analog_height();
-        }
-    });
-    s.group("error against slerp", |s| {
-        s.flags(REAL | RJUSTIFY);
-        s.line(&path("reference", "err_vec"));
-        s.line(&path("reference", "err_ang_deg"));
-        s.flags(REAL | ANALOG_STEP | RJUSTIFY);
-        s.line(&path("reference", "err_vec"));
-        s.analog_height();
-    });
     s.line("[pattern_trace] 1");
     s.line("[pattern_trace] 0");
     s.text
