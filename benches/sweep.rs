@@ -3,8 +3,7 @@
 use clap::Parser;
 use criterion::{criterion_group, criterion_main, Criterion};
 use spanshade::cli::{Cli, Command};
-use spanshade::sweep::run_sweep;
-use spanshade::workload::Prepared;
+use spanshade::sweep::{run_sweep, EngineOptions};
 
 fn default_sweep(c: &mut Criterion) {
     let Command::Sweep(args) = Cli::parse_from(["spanshade", "sweep", "-q"]).command else {
@@ -16,8 +15,7 @@ fn default_sweep(c: &mut Criterion) {
     g.sample_size(10);
     g.bench_function("default_sweep", |b| {
         b.iter(|| {
-            let prepared = Prepared::new(workload.as_ref());
-            run_sweep(&plan.points, &prepared, &|_| {}).expect("runs")
+            run_sweep(&plan.points, workload.as_ref(), EngineOptions::default()).expect("runs")
         })
     });
     g.finish();

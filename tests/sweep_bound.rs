@@ -7,7 +7,7 @@ use rtl_model::fixed_point::{OverflowMode, Rounding};
 use rtl_model::Datapath;
 use spanshade::sweep::bound::{bound_err_vec, FloatEnvelope};
 use spanshade::sweep::evaluate::evaluate;
-use spanshade::workload::{GridWorkload, Prepared, RandomWorkload, Workload};
+use spanshade::workload::{GridWorkload, RandomWorkload, Workload};
 
 fn design_point() -> impl Strategy<Value = DatapathConfig> {
     (
@@ -50,11 +50,10 @@ proptest! {
         } else {
             Box::new(RandomWorkload { seed, spans: 40, max_angle_deg: max_angle, max_len })
         };
-        let prepared = Prepared::new(w.as_ref());
         let env = FloatEnvelope::new(&cfg.h, max_angle);
         let bound = bound_err_vec(&cfg, &env, max_angle, max_len);
         let dp = Datapath::new(cfg.clone()).unwrap();
-        let stats = evaluate(&dp, &prepared);
+        let stats = evaluate(&dp, w.as_ref());
         prop_assert!(stats.max_err_vec <= bound, "measured {} > bound {} for {:?}", stats.max_err_vec, bound, cfg);
         if bound.is_finite() {
             // a finite bound promises no overflow
@@ -77,8 +76,7 @@ fn w_range_covers_the_update_after_the_last_pixel() {
         max_angle_deg: 116.345293040669,
         max_len: 7,
     };
-    let prepared = Prepared::new(&w);
-    let stats = evaluate(&Datapath::new(cfg.clone()).unwrap(), &prepared);
+    let stats = evaluate(&Datapath::new(cfg.clone()).unwrap(), &w);
     let env = FloatEnvelope::new(&cfg.h, w.max_angle_deg);
     let bound = bound_err_vec(&cfg, &env, w.max_angle_deg, 7);
     assert!(

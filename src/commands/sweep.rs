@@ -6,13 +6,11 @@ use crate::output::{render, OutputFormat};
 use crate::progress::Progress;
 use crate::sweep::axes::{parse_int_list, parse_name_list, Axes, Vary};
 use crate::sweep::row::{rows, PointResult, SweepRow, TableRow, Target};
-use crate::sweep::{plot, run_sweep};
+use crate::sweep::{engine, plot, EngineOptions};
 use crate::workload::args::WorkloadArgs;
-use crate::workload::Prepared;
 use anyhow::{anyhow, bail};
 use rtl_model::config::{DatapathConfig, HMethod};
-use std::path::PathBuf;
-use std::sync::Mutex;
+use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 /// The embedded default sweep (when no axis flag is given): every register at F = 6 ..= 22
@@ -81,6 +79,12 @@ pub struct SweepArgs {
     /// No progress bar.
     #[arg(long, short = 'q')]
     pub quiet: bool,
+    /// Spans per chunk of the streamed workload (a multiple of 32; results do not depend on it).
+    #[arg(long, value_name = "N", hide = true)]
+    pub chunk_spans: Option<usize>,
+    /// Design points per pass over the workload (results do not depend on it).
+    #[arg(long, value_name = "N", hide = true)]
+    pub block_points: Option<usize>,
 }
 
 /// The sweep these flags describe, validated before any work.
@@ -257,37 +261,44 @@ pub fn run(a: SweepArgs) -> anyhow::Result<()> {
 
 fn execute(a: &SweepArgs, plan: &SweepPlan) -> anyhow::Result<()> {
     let workload = a.workload.build()?;
-    let prepared = Prepared::new(workload.as_ref());
     if plan.is_default && !a.quiet {
         eprintln!(
             "spanshade sweep: the embedded default (--frac {DEFAULT_FRAC} --h {DEFAULT_H} --target-lsb8 {DEFAULT_TARGET_LSB8}); {} design points",
             plan.points.len()
         );
     }
-    let progress = Progress::new(plan.points.len() as u64, "sweep", a.quiet);
-    let last_write = Mutex::new(Instant::now());
-    let write_error: Mutex<Option<anyhow::Error>> = Mutex::new(None);
-    let on_result = |so_far: &[PointResult]| {
-        progress.set(so_far.len() as u64);
-        let Some(path) = &a.output else { return };
-        let mut last = last_write.lock().expect("lock");
-        if last.elapsed() < Duration::from_millis(250) {
-            return;
-        }
-        *last = Instant::now();
-        let r = rows(so_far, plan.target);
-        let text = render_rows(a.format, &r, "").and_then(|b| write_atomic(path, &b, "--output"));
-        if let Err(e) = text {
-            *write_error.lock().expect("lock") = Some(e);
+    let opts = EngineOptions {
+        chunk_spans: a.chunk_spans.unwrap_or(engine::DEFAULT_CHUNK_SPANS),
+        block_points: a.block_points,
+    };
+    // Progress in design-point·spans where the workload knows its size, else in points.
+    let span_count = workload.span_count();
+    let total = plan.points.len() as u64 * span_count.unwrap_or(1);
+    let progress = Progress::new(total, "sweep", a.quiet);
+    let on_progress = |done: u64| {
+        if span_count.is_some() {
+            progress.set(done)
         }
     };
-    let results = run_sweep(&plan.points, &prepared, &on_result)?;
+    let mut results: Vec<PointResult> = Vec::with_capacity(plan.points.len());
+    let mut partial = PartialOutput::new(a.output.as_deref(), a.format, plan.target);
+    engine::run(
+        &plan.points,
+        workload.as_ref(),
+        opts,
+        &on_progress,
+        &mut |block| {
+            results.extend(block);
+            if span_count.is_none() {
+                progress.set(results.len() as u64);
+            }
+            partial.update(&results)
+        },
+    )?;
+    let results = results;
     progress.finish();
-    if let Some(e) = write_error.into_inner().expect("lock") {
-        return Err(e);
-    }
     let rows = rows(&results, plan.target);
-    let ans = answer(&rows, plan.target, &prepared.description);
+    let ans = answer(&rows, plan.target, &workload.describe());
     let bytes = render_rows(a.format, &rows, &ans)?;
     match &a.output {
         Some(p) => {
@@ -309,4 +320,42 @@ fn execute(a: &SweepArgs, plan: &SweepPlan) -> anyhow::Result<()> {
         plot::plot(p, &rows, t)?;
     }
     Ok(())
+}
+
+/// The output file while the sweep runs: rewritten whole with the rows so far (a valid file at
+/// every moment), but only when the last rewrite is ten times its own cost in the past, so that
+/// rewriting costs at most a tenth of the run however many rows there are.
+struct PartialOutput<'a> {
+    path: Option<&'a Path>,
+    format: OutputFormat,
+    target: Option<Target>,
+    last: Instant,
+    wait: Duration,
+}
+
+impl<'a> PartialOutput<'a> {
+    fn new(path: Option<&'a Path>, format: OutputFormat, target: Option<Target>) -> Self {
+        PartialOutput {
+            path,
+            format,
+            target,
+            last: Instant::now(),
+            wait: Duration::from_millis(250),
+        }
+    }
+
+    fn update(&mut self, so_far: &[PointResult]) -> anyhow::Result<()> {
+        let Some(path) = self.path else {
+            return Ok(());
+        };
+        if self.last.elapsed() < self.wait {
+            return Ok(());
+        }
+        let start = Instant::now();
+        let r = rows(so_far, self.target);
+        write_atomic(path, &render_rows(self.format, &r, "")?, "--output")?;
+        self.last = Instant::now();
+        self.wait = Duration::from_millis(250).max(10 * start.elapsed());
+        Ok(())
+    }
 }

@@ -1,153 +1,138 @@
-//! Running a design point (or the float algorithm) over a prepared workload, and its error
-//! statistics against slerp.
+//! Running a design point (or the float algorithm) over chunks of a workload, against the float
+//! reference (slerp of the float inputs), which each chunk computes once for every design point
+//! that runs over it.
 
+pub use super::accum::Stats;
+use super::accum::{Accum, GROUP};
 use crate::metrics::PixelError;
-use crate::reference::{Coefficients, V3};
-use crate::workload::{Prepared, SpanF64};
+use crate::reference::{slerp, Coefficients, V3};
+use crate::workload::{t_of, SpanF64, Workload};
 use rayon::prelude::*;
 use rtl_model::config::{HMethod, IterMethod, RegId};
-use rtl_model::datapath::SpanOverflow;
 use rtl_model::Datapath;
 
-/// Spans per parallel work item. Fixed, so that the order of every floating-point sum (within a
-/// chunk, then chunk by chunk) is the same at any thread count.
-const CHUNK: usize = 32;
-
-/// Error statistics of one design point over a workload.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct Stats {
-    pub max_err_vec: f64,
-    pub mean_err_vec: f64,
-    pub rms_err_vec: f64,
-    pub p999_err_vec: f64,
-    pub max_err_ang_deg: f64,
-    pub max_err_len: f64,
-    pub pixels: u64,
-    pub overflow: SpanOverflow,
+/// [`GROUP`] consecutive spans (fewer at the workload's end) and the reference of each of
+/// their pixels, span after span.
+pub struct Group {
+    spans: Vec<SpanF64>,
+    refs: Vec<V3>,
 }
 
-impl Stats {
-    pub fn max_err_lsb8(&self) -> f64 {
-        255.0 * self.max_err_vec
+/// Consecutive spans of a workload, in groups, with their reference.
+pub struct Chunk {
+    groups: Vec<Group>,
+}
+
+impl Chunk {
+    /// `spans` must start at a group boundary of the workload (a multiple of [`GROUP`] spans
+    /// from its first span), so that the groups, and with them the order of the sums, are the
+    /// same whatever the chunk size.
+    pub fn new(spans: &[SpanF64]) -> Chunk {
+        let groups = spans
+            .par_chunks(GROUP)
+            .map(|g| {
+                let mut refs = Vec::with_capacity(g.iter().map(|s| s.len as usize).sum());
+                for s in g {
+                    refs.extend((0..s.len).map(|i| slerp(s.nl, s.np, t_of(i, s.len))));
+                }
+                Group {
+                    spans: g.to_vec(),
+                    refs,
+                }
+            })
+            .collect();
+        Chunk { groups }
+    }
+
+    pub fn spans(&self) -> usize {
+        self.groups.iter().map(|g| g.spans.len()).sum()
+    }
+
+    pub fn pixels(&self) -> usize {
+        self.groups.iter().map(|g| g.refs.len()).sum()
     }
 }
 
-#[derive(Default)]
-struct Partial {
-    errs: Vec<f64>,
-    sum: f64,
-    sumsq: f64,
-    max_ang: f64,
-    max_len: f64,
-    overflow: SpanOverflow,
+/// The spans of `w` in chunks of `chunk_spans` (rounded up to a multiple of [`GROUP`]), each
+/// with its reference: the workload is never held whole.
+pub fn chunks(w: &dyn Workload, chunk_spans: usize) -> impl Iterator<Item = Chunk> + '_ {
+    let size = chunk_spans.max(1).div_ceil(GROUP) * GROUP;
+    let mut stream = w.stream();
+    let mut buf = Vec::with_capacity(size);
+    std::iter::from_fn(move || {
+        buf.clear();
+        buf.extend(stream.by_ref().take(size));
+        (!buf.is_empty()).then(|| Chunk::new(&buf))
+    })
 }
 
-impl Partial {
-    fn add(&mut self, e: PixelError) {
-        self.errs.push(e.vec);
-        self.sum += e.vec;
-        self.sumsq += e.vec * e.vec;
-        self.max_ang = self.max_ang.max(e.ang_deg);
-        self.max_len = self.max_len.max(e.len);
-    }
+/// What runs over the spans: a design point, or the float algorithm (the error floor).
+pub enum Evaluator {
+    Point(Datapath),
+    Float { h: HMethod, iter: IterMethod },
 }
 
-fn finish(parts: Vec<Partial>) -> Stats {
-    let mut all = Vec::with_capacity(parts.iter().map(|p| p.errs.len()).sum());
-    let (mut sum, mut sumsq, mut max_ang, mut max_len) = (0.0, 0.0, 0.0f64, 0.0f64);
-    let mut overflow = SpanOverflow::default();
-    for p in parts {
-        all.extend_from_slice(&p.errs);
-        sum += p.sum;
-        sumsq += p.sumsq;
-        max_ang = max_ang.max(p.max_ang);
-        max_len = max_len.max(p.max_len);
-        overflow.merge(&p.overflow);
-    }
-    let n = all.len();
-    if n == 0 {
-        return Stats::default();
-    }
-    let max = all.iter().copied().fold(0.0, f64::max);
-    // p99.9 by nearest rank: the smallest error with at least 99.9% of pixels at or below it.
-    let rank = ((0.999 * n as f64).ceil() as usize).clamp(1, n) - 1;
-    let (_, p999, _) = all.select_nth_unstable_by(rank, |a, b| a.total_cmp(b));
-    Stats {
-        max_err_vec: max,
-        mean_err_vec: sum / n as f64,
-        rms_err_vec: (sumsq / n as f64).sqrt(),
-        p999_err_vec: *p999,
-        max_err_ang_deg: max_ang,
-        max_err_len: max_len,
-        pixels: n as u64,
-        overflow,
-    }
-}
-
-/// Statistics of the normals `span_pixels` emits for every span of the workload (it appends a
-/// span's normals to the vector and may add to the overflow accounting), against the shared
-/// reference, chunk by chunk in parallel and merged in order.
-fn over_workload<F>(w: &Prepared, span_pixels: F) -> Stats
-where
-    F: Fn(&SpanF64, &mut Vec<V3>, &mut SpanOverflow) + Sync,
-{
-    let parts: Vec<Partial> = w
-        .spans
-        .par_chunks(CHUNK)
-        .enumerate()
-        .map(|(c, chunk)| {
-            let mut p = Partial::default();
-            let mut out = Vec::with_capacity(w.max_len as usize);
-            for (k, s) in chunk.iter().enumerate() {
-                out.clear();
-                span_pixels(s, &mut out, &mut p.overflow);
-                let base = w.offsets[c * CHUNK + k];
-                for (i, n) in out.iter().enumerate() {
-                    p.add(PixelError::of(*n, w.refs[base + i]));
+impl Evaluator {
+    /// One group's accumulator (`out` is scratch space for a span's normals).
+    fn group(&self, g: &Group, out: &mut Vec<V3>) -> Accum {
+        let mut acc = Accum::default();
+        let mut base = 0;
+        for s in &g.spans {
+            out.clear();
+            match self {
+                Evaluator::Point(dp) => {
+                    let lsb = dp.format(RegId::N).lsb();
+                    let input = dp
+                        .span_from_f64(s.nl, s.np, s.len as u64)
+                        .expect("workload spans fit the design point (checked by the sweep)");
+                    let o = dp.run_span_with(&input, |raw| out.push(raw.map(|r| r as f64 * lsb)));
+                    acc.overflow.merge(&o);
+                }
+                Evaluator::Float { h, iter } => {
+                    Coefficients::new(s.nl, s.np, h).pixels(*iter, s.len as usize, out)
                 }
             }
-            p
-        })
-        .collect();
-    finish(parts)
+            for (i, n) in out.iter().enumerate() {
+                acc.add(PixelError::of(*n, g.refs[base + i]));
+            }
+            base += s.len as usize;
+        }
+        acc
+    }
+
+    /// Run over one chunk, its groups in parallel, and add them to `acc` in order.
+    pub fn run_chunk(&self, c: &Chunk, acc: &mut Accum) {
+        let parts: Vec<Accum> = c
+            .groups
+            .par_iter()
+            .map_init(Vec::new, |out, g| self.group(g, out))
+            .collect();
+        for p in &parts {
+            acc.merge(p);
+        }
+    }
 }
 
-/// The design point's statistics over the workload.
-pub fn evaluate(dp: &Datapath, w: &Prepared) -> Stats {
-    let lsb = dp.format(RegId::N).lsb();
-    over_workload(w, |s, out, overflow| {
-        let input = dp
-            .span_from_f64(s.nl, s.np, s.len as u64)
-            .expect("workload spans fit the design point (checked by the sweep)");
-        let o = dp.run_span_with(&input, |raw| out.push(raw.map(|r| r as f64 * lsb)));
-        overflow.merge(&o);
-    })
+/// The design point's statistics over the workload, streamed chunk by chunk.
+pub fn evaluate(dp: &Datapath, w: &dyn Workload) -> Stats {
+    over_workload(&Evaluator::Point(dp.clone()), w)
 }
 
 /// The float algorithm's statistics (same h and iteration, nothing quantized): the error floor.
-pub fn evaluate_float(h: &HMethod, iter: IterMethod, w: &Prepared) -> Stats {
-    over_workload(w, |s, out, _| {
-        Coefficients::new(s.nl, s.np, h).pixels(iter, s.len as usize, out)
-    })
+pub fn evaluate_float(h: &HMethod, iter: IterMethod, w: &dyn Workload) -> Stats {
+    over_workload(
+        &Evaluator::Float {
+            h: h.clone(),
+            iter,
+        },
+        w,
+    )
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn p999_is_the_nearest_rank() {
-        let mut p = Partial::default();
-        for i in 1..=2000 {
-            p.add(PixelError {
-                vec: i as f64,
-                ang_deg: 0.0,
-                len: 0.0,
-            });
-        }
-        let s = finish(vec![p]);
-        assert_eq!(s.p999_err_vec, 1998.0);
-        assert_eq!(s.max_err_vec, 2000.0);
-        assert_eq!(s.mean_err_vec, 1000.5);
+fn over_workload(e: &Evaluator, w: &dyn Workload) -> Stats {
+    let mut acc = Accum::default();
+    for c in chunks(w, super::engine::DEFAULT_CHUNK_SPANS) {
+        e.run_chunk(&c, &mut acc);
     }
+    acc.finish()
 }

@@ -37,29 +37,34 @@ impl Workload for GridWorkload {
         self.max_len
     }
     fn spans(&self) -> Vec<SpanF64> {
+        self.stream().collect()
+    }
+    fn stream(&self) -> Box<dyn Iterator<Item = SpanF64> + Send + '_> {
         let (na, nl) = self.sides();
         let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
-        let mut out = Vec::with_capacity(na * nl);
-        for a in 0..na {
-            let psi = if na > 1 {
-                self.max_angle_deg * a as f64 / (na - 1) as f64
-            } else {
-                self.max_angle_deg
-            };
-            for l in 0..nl {
+        Box::new((0..na).flat_map(move |a| (0..nl).map(move |l| (a, l))).map(
+            move |(a, l)| {
+                let psi = if na > 1 {
+                    self.max_angle_deg * a as f64 / (na - 1) as f64
+                } else {
+                    self.max_angle_deg
+                };
                 let len = if nl > 1 {
                     2 + ((self.max_len - 2) as f64 * l as f64 / (nl - 1) as f64).round() as u32
                 } else {
                     self.max_len
                 };
                 let (n0, n1) = random_pair(&mut rng, psi);
-                out.push(SpanF64 {
+                SpanF64 {
                     nl: n0,
                     np: n1,
                     len,
-                });
-            }
-        }
-        out
+                }
+            },
+        ))
+    }
+    fn span_count(&self) -> Option<u64> {
+        let (na, nl) = self.sides();
+        Some((na * nl) as u64)
     }
 }

@@ -11,7 +11,7 @@ pub use grid::GridWorkload;
 pub use random::RandomWorkload;
 
 use crate::reference::vec3::{add, cross, dot, normalize, scale};
-use crate::reference::{slerp, V3};
+use crate::reference::V3;
 use rand::Rng;
 
 /// One span in floats: unit end normals and a length.
@@ -22,6 +22,9 @@ pub struct SpanF64 {
     pub len: u32,
 }
 
+/// A source of spans. A sweep streams them (see [`Workload::stream`]) in chunks, so a workload
+/// of any size runs in the same memory; a source that holds its spans anyway (a rasterized mesh)
+/// may implement [`Workload::spans`] alone.
 pub trait Workload: Sync {
     /// One line saying what the spans are.
     fn describe(&self) -> String;
@@ -29,7 +32,17 @@ pub trait Workload: Sync {
     fn max_angle_deg(&self) -> f64;
     /// The longest span.
     fn max_len(&self) -> u32;
+    /// Every span, materialised (small workloads, tests, the trace command).
     fn spans(&self) -> Vec<SpanF64>;
+    /// The spans in order, one at a time: the same spans as [`Workload::spans`], without
+    /// holding them. The default materialises them; generated workloads override it.
+    fn stream(&self) -> Box<dyn Iterator<Item = SpanF64> + Send + '_> {
+        Box::new(self.spans().into_iter())
+    }
+    /// How many spans [`Workload::stream`] yields, if known ahead (for progress).
+    fn span_count(&self) -> Option<u64> {
+        None
+    }
 }
 
 /// Which synthetic workload (`--workload`).
@@ -61,44 +74,6 @@ pub fn random_pair(rng: &mut impl Rng, psi_deg: f64) -> (V3, V3) {
     let psi = psi_deg.to_radians();
     let np = normalize(add(scale(a, psi.cos()), scale(b, psi.sin())));
     (a, np)
-}
-
-/// A workload's spans with the float reference (slerp of the float inputs) of every pixel,
-/// computed once and shared by every design point.
-pub struct Prepared {
-    pub spans: Vec<SpanF64>,
-    /// Index of each span's first pixel in `refs`.
-    pub offsets: Vec<usize>,
-    pub refs: Vec<V3>,
-    pub max_angle_deg: f64,
-    pub max_len: u32,
-    pub description: String,
-}
-
-impl Prepared {
-    pub fn new(w: &dyn Workload) -> Prepared {
-        let spans = w.spans();
-        let mut offsets = Vec::with_capacity(spans.len());
-        let mut refs = Vec::new();
-        for s in &spans {
-            offsets.push(refs.len());
-            for i in 0..s.len {
-                refs.push(slerp(s.nl, s.np, t_of(i, s.len)));
-            }
-        }
-        Prepared {
-            spans,
-            offsets,
-            refs,
-            max_angle_deg: w.max_angle_deg(),
-            max_len: w.max_len(),
-            description: w.describe(),
-        }
-    }
-
-    pub fn pixels(&self) -> usize {
-        self.refs.len()
-    }
 }
 
 /// t of pixel i of a span of `len` pixels (0 for a single pixel).

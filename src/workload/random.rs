@@ -26,15 +26,20 @@ impl Workload for RandomWorkload {
         self.max_len
     }
     fn spans(&self) -> Vec<SpanF64> {
-        // ChaCha8 with a u64 seed: the same spans on every platform and every run.
+        self.stream().collect()
+    }
+    fn stream(&self) -> Box<dyn Iterator<Item = SpanF64> + Send + '_> {
+        // ChaCha8 with a u64 seed: the same spans on every platform and every run, drawn one
+        // after another from one generator (so a stream of any length needs no memory).
         let mut rng = ChaCha8Rng::seed_from_u64(self.seed);
-        (0..self.spans)
-            .map(|_| {
-                let psi = rng.gen_range(0.0..=self.max_angle_deg);
-                let len = rng.gen_range(2..=self.max_len);
-                let (nl, np) = random_pair(&mut rng, psi);
-                SpanF64 { nl, np, len }
-            })
-            .collect()
+        Box::new((0..self.spans).map(move |_| {
+            let psi = rng.gen_range(0.0..=self.max_angle_deg);
+            let len = rng.gen_range(2..=self.max_len);
+            let (nl, np) = random_pair(&mut rng, psi);
+            SpanF64 { nl, np, len }
+        }))
+    }
+    fn span_count(&self) -> Option<u64> {
+        Some(self.spans as u64)
     }
 }
