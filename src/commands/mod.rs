@@ -2,6 +2,7 @@
 
 pub mod config;
 pub mod golden;
+pub mod merge;
 pub mod paper;
 pub mod quantize;
 pub mod span;

@@ -6,6 +6,7 @@ use crate::output::{render, OutputFormat};
 use crate::progress::Progress;
 use crate::sweep::axes::{parse_int_list, parse_name_list, Axes, Vary};
 use crate::sweep::row::{rows, PointResult, SweepRow, TableRow, Target};
+use crate::sweep::shard::{self, ShardHeader, ShardSpec, SweepDefinition};
 use crate::sweep::{engine, plot, EngineOptions};
 use crate::workload::args::WorkloadArgs;
 use anyhow::{anyhow, bail};
@@ -79,19 +80,30 @@ pub struct SweepArgs {
     /// No progress bar.
     #[arg(long, short = 'q')]
     pub quiet: bool,
+    /// Evaluate only the K-th of N deterministic slices of the design points (1 <= K <= N), for
+    /// a job array: combine the N outputs (csv or json) with `spanshade merge`.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<String>,
     /// Spans per chunk of the streamed workload (a multiple of 32; results do not depend on it).
     #[arg(long, value_name = "N", hide = true)]
     pub chunk_spans: Option<usize>,
     /// Design points per pass over the workload (results do not depend on it).
     #[arg(long, value_name = "N", hide = true)]
     pub block_points: Option<usize>,
+    /// Keep a workload of at most this many pixels in memory between blocks (results do not
+    /// depend on it).
+    #[arg(long, value_name = "N", hide = true)]
+    pub cache_pixels: Option<usize>,
 }
 
 /// The sweep these flags describe, validated before any work.
 pub struct SweepPlan {
+    /// The design points to evaluate (this shard's, with --shard).
     pub points: Vec<crate::sweep::axes::Point>,
     pub target: Option<Target>,
     pub is_default: bool,
+    /// With --shard: the record its output carries.
+    pub shard: Option<ShardHeader>,
 }
 
 impl SweepArgs {
@@ -167,11 +179,53 @@ impl SweepArgs {
             plot::plot_kind(p)?;
             check_writable(p, "--plot")?;
         }
-        let points = axes.points(&base, &self.fmt)?;
+        let shard = self.shard.as_deref().map(ShardSpec::parse).transpose()?;
+        if shard.is_some() && self.format == OutputFormat::Table {
+            bail!("--shard: give --format csv or --format json (what `spanshade merge` reads)");
+        }
+        let mut points = axes.points(&base, &self.fmt)?;
+        let shard = shard.map(|spec| {
+            let mut flags: Vec<String> = self.fmt.iter().map(|f| format!("--fmt {f}")).collect();
+            let mut flag = |name: &str, v: &Option<String>| {
+                if let Some(v) = v {
+                    flags.push(format!("--{name} {v}"));
+                }
+            };
+            flag("frac", &frac);
+            flag("guard-w", &self.guard_w);
+            flag("guard-d", &self.guard_d);
+            for v in &self.vary {
+                flag("vary", &Some(v.clone()));
+            }
+            flag("h", &h);
+            flag("iter", &self.iter);
+            flag("rounding", &self.rounding);
+            flag("overflow", &self.overflow);
+            let w = &self.workload;
+            let definition = SweepDefinition {
+                spanshade: env!("CARGO_PKG_VERSION").into(),
+                workload: w.build().map(|w| w.describe()).unwrap_or_default(),
+                workload_flags: vec![
+                    format!("--workload {:?}", w.workload),
+                    format!("--seed {}", w.seed),
+                    format!("--spans {}", w.spans),
+                    format!("--max-angle {}", w.max_angle),
+                    format!("--max-len {}", w.max_len),
+                ],
+                base: base.to_toml_string(),
+                axes: flags,
+                target: target.map(|t| t.describe()),
+                format: format!("{:?}", self.format).to_lowercase(),
+                points: points.len(),
+            };
+            points.retain(|p| spec.holds(p.index));
+            ShardHeader::new(spec, definition)
+        });
         Ok(SweepPlan {
             points,
             target,
             is_default,
+            shard,
         })
     }
 }
@@ -270,6 +324,7 @@ fn execute(a: &SweepArgs, plan: &SweepPlan) -> anyhow::Result<()> {
     let opts = EngineOptions {
         chunk_spans: a.chunk_spans.unwrap_or(engine::DEFAULT_CHUNK_SPANS),
         block_points: a.block_points,
+        cache_pixels: a.cache_pixels.unwrap_or(engine::CACHE_PIXELS),
     };
     // Progress in design-point·spans where the workload knows its size, else in points.
     let span_count = workload.span_count();
@@ -281,7 +336,7 @@ fn execute(a: &SweepArgs, plan: &SweepPlan) -> anyhow::Result<()> {
         }
     };
     let mut results: Vec<PointResult> = Vec::with_capacity(plan.points.len());
-    let mut partial = PartialOutput::new(a.output.as_deref(), a.format, plan.target);
+    let mut partial = PartialOutput::new(a.output.as_deref(), a.format, plan);
     engine::run(
         &plan.points,
         workload.as_ref(),
@@ -298,8 +353,20 @@ fn execute(a: &SweepArgs, plan: &SweepPlan) -> anyhow::Result<()> {
     let results = results;
     progress.finish();
     let rows = rows(&results, plan.target);
-    let ans = answer(&rows, plan.target, &workload.describe());
-    let bytes = render_rows(a.format, &rows, &ans)?;
+    let (ans, bytes) = match &plan.shard {
+        Some(h) => (
+            format!(
+                "\nshard {}/{}: {} of {} design points; combine all {} with `spanshade merge`\n",
+                h.shard, h.of, h.rows, h.definition.points, h.of
+            ),
+            shard_bytes(a.format, h, &rows)?,
+        ),
+        None => {
+            let ans = answer(&rows, plan.target, &workload.describe());
+            let bytes = render_rows(a.format, &rows, &ans)?;
+            (ans, bytes)
+        }
+    };
     match &a.output {
         Some(p) => {
             write_atomic(p, &bytes, "--output")?;
@@ -325,20 +392,21 @@ fn execute(a: &SweepArgs, plan: &SweepPlan) -> anyhow::Result<()> {
 /// The output file while the sweep runs: rewritten whole with the rows so far (a valid file at
 /// every moment), but only when the last rewrite is ten times its own cost in the past, so that
 /// rewriting costs at most a tenth of the run however many rows there are.
+/// A shard's partial file has no end line, so that `merge` refuses it.
 struct PartialOutput<'a> {
     path: Option<&'a Path>,
     format: OutputFormat,
-    target: Option<Target>,
+    plan: &'a SweepPlan,
     last: Instant,
     wait: Duration,
 }
 
 impl<'a> PartialOutput<'a> {
-    fn new(path: Option<&'a Path>, format: OutputFormat, target: Option<Target>) -> Self {
+    fn new(path: Option<&'a Path>, format: OutputFormat, plan: &'a SweepPlan) -> Self {
         PartialOutput {
             path,
             format,
-            target,
+            plan,
             last: Instant::now(),
             wait: Duration::from_millis(250),
         }
@@ -352,10 +420,23 @@ impl<'a> PartialOutput<'a> {
             return Ok(());
         }
         let start = Instant::now();
-        let r = rows(so_far, self.target);
-        write_atomic(path, &render_rows(self.format, &r, "")?, "--output")?;
+        let r = rows(so_far, self.plan.target);
+        let mut bytes = match &self.plan.shard {
+            Some(h) => shard_bytes(self.format, h, &r)?,
+            None => render_rows(self.format, &r, "")?,
+        };
+        if let (Some(h), OutputFormat::Csv) = (&self.plan.shard, self.format) {
+            bytes.truncate(bytes.len() - shard::csv_trailer(h).len());
+        }
+        write_atomic(path, &bytes, "--output")?;
         self.last = Instant::now();
         self.wait = Duration::from_millis(250).max(10 * start.elapsed());
         Ok(())
     }
+}
+
+/// A shard's output: its rows as the one-machine output has them, wrapped with its record.
+fn shard_bytes(format: OutputFormat, h: &ShardHeader, rows: &[SweepRow]) -> anyhow::Result<Vec<u8>> {
+    let body = render_rows(format, rows, "")?;
+    shard::wrap(h, &h.definition.format, &body)
 }

@@ -39,6 +39,8 @@ pub struct EngineOptions {
     /// Design points evaluated together over one pass of the workload [default: as the
     /// `*_BLOCK_POINTS` constants say].
     pub block_points: Option<usize>,
+    /// Keep a workload of at most this many pixels for the following blocks.
+    pub cache_pixels: usize,
 }
 
 impl Default for EngineOptions {
@@ -46,6 +48,7 @@ impl Default for EngineOptions {
         EngineOptions {
             chunk_spans: DEFAULT_CHUNK_SPANS,
             block_points: None,
+            cache_pixels: CACHE_PIXELS,
         }
     }
 }
@@ -116,7 +119,7 @@ pub fn run(
                 pass(&c, &mut evals);
                 if b == 0 && cached {
                     pixels += c.pixels();
-                    if pixels <= CACHE_PIXELS {
+                    if pixels <= opts.cache_pixels {
                         cache.push(c);
                     } else {
                         cached = false;

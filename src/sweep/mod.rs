@@ -6,9 +6,11 @@ pub mod bound;
 pub mod cost;
 pub mod engine;
 pub mod evaluate;
+pub mod merge;
 pub mod pareto;
 pub mod plot;
 pub mod row;
+pub mod shard;
 
 use crate::workload::Workload;
 pub use engine::EngineOptions;
