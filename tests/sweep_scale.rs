@@ -46,7 +46,14 @@ fn bytes_do_not_depend_on_threads_chunks_blocks_or_the_cache() {
             &["-j", "3", "--chunk-spans", "96", "--block-points", "5"],
             &["--chunk-spans", "64", "--block-points", "1"],
             // the streamed path: nothing cached, the workload generated again for each block
-            &["--chunk-spans", "32", "--block-points", "7", "--cache-pixels", "0"],
+            &[
+                "--chunk-spans",
+                "32",
+                "--block-points",
+                "7",
+                "--cache-pixels",
+                "0",
+            ],
         ] {
             let mut a = vec!["--format", format];
             a.extend_from_slice(extra);
@@ -88,7 +95,16 @@ fn shards_run_as_processes_merge_into_the_one_machine_bytes() {
         let a: Vec<&str> = a.iter().map(String::as_str).collect();
         let o = spanshade(&a);
         assert!(o.status.success(), "{}", stderr(&o));
-        assert!(std::fs::read(&out).unwrap() == one, "{format}: merged bytes differ");
+        assert!(
+            std::fs::read(&out).unwrap() == one,
+            "{format}: merged bytes differ"
+        );
+        // the answer, recomputed: the one-machine run's (it prints it on stderr for csv/json)
+        let mut loud: Vec<&str> = SWEEP.iter().copied().filter(|a| *a != "-q").collect();
+        loud.extend(["--format", format]);
+        let want = stderr(&spanshade(&loud));
+        assert!(want.contains("cheapest meeting the target"), "{want}");
+        assert!(stderr(&o).ends_with(&want), "{}\nvs\n{want}", stderr(&o));
         // every shard records the sweep and its digest
         let text = std::fs::read_to_string(&files[0]).unwrap();
         assert!(text.contains("\"digest\":") && text.contains("--vary W.frac=14,17"));
@@ -143,7 +159,11 @@ fn bad_merges_are_clear_errors() {
     merge(&["a1.csv", "b2.csv", "a3.csv"], 2, "different sweeps");
     merge(&["a1.csv", "b2.csv", "a3.csv"], 2, "--seed");
     merge(&["a1.csv", "a3.csv"], 2, "missing shard 2 of 3");
-    merge(&["a1.csv", "a2.csv", "a3.csv", "a2.csv"], 2, "shard 2/3 is given twice");
+    merge(
+        &["a1.csv", "a2.csv", "a3.csv", "a2.csv"],
+        2,
+        "shard 2/3 is given twice",
+    );
     // cut short, at every kind of place
     let whole = std::fs::read_to_string(p("a3.csv")).unwrap();
     for cut in [whole.len() - 1, whole.len() - 40, whole.len() / 2, 30] {

@@ -1,6 +1,7 @@
 //! `spanshade merge`: shard outputs of one sweep into the one-machine output.
 
 use crate::atomic_file::{check_writable, write_atomic};
+use crate::sweep::answer::answer;
 use crate::sweep::merge::merge;
 use std::path::PathBuf;
 
@@ -27,11 +28,12 @@ pub fn run(a: MergeArgs) -> anyhow::Result<()> {
         None => super::print_bytes(&m.bytes)?,
     }
     if !a.quiet {
-        eprintln!(
-            "merged {} shards: {} design points of the sweep over {}",
+        let rows = m.rows()?;
+        eprint!(
+            "merged {} shards, {} design points{}",
             a.shards.len(),
-            m.cells.len(),
-            m.definition.workload
+            rows.len(),
+            answer(&rows, m.target()?, &m.definition.workload)
         );
     }
     Ok(())

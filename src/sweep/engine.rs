@@ -133,7 +133,11 @@ pub fn run(
             }
         }
         if b == 0 {
-            floors = evals.split_off(pts.len()).iter().map(|(_, a)| a.finish()).collect();
+            floors = evals
+                .split_off(pts.len())
+                .iter()
+                .map(|(_, a)| a.finish())
+                .collect();
         }
         let results = pts
             .iter()

@@ -120,13 +120,7 @@ pub fn evaluate(dp: &Datapath, w: &dyn Workload) -> Stats {
 
 /// The float algorithm's statistics (same h and iteration, nothing quantized): the error floor.
 pub fn evaluate_float(h: &HMethod, iter: IterMethod, w: &dyn Workload) -> Stats {
-    over_workload(
-        &Evaluator::Float {
-            h: h.clone(),
-            iter,
-        },
-        w,
-    )
+    over_workload(&Evaluator::Float { h: h.clone(), iter }, w)
 }
 
 fn over_workload(e: &Evaluator, w: &dyn Workload) -> Stats {

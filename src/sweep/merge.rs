@@ -5,8 +5,11 @@
 //! another sweep, a shard given twice, shards missing (by number), rows out of place.
 
 use super::pareto::pareto_front;
+use super::row::{SweepRow, Target};
 use super::shard::{csv_trailer, ShardHeader, SweepDefinition, CSV_HEAD, JSON_KEY};
+use crate::output::flags::yes_no;
 use anyhow::{anyhow, bail, Context};
+use rtl_model::config::registers::in_csv_order;
 use serde_json::Value;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -132,7 +135,9 @@ impl Shard {
             Rows::Csv(r) => r[j].get(c).unwrap_or("").to_string(),
             Rows::Json(r) => match r[j].get(&self.columns[c]) {
                 Some(Value::String(s)) => s.clone(),
-                Some(Value::Null) | None => String::new(),
+                // JSON writes the infinite bound as null
+                Some(Value::Null) => "inf".into(),
+                None => String::new(),
                 Some(v) => v.to_string(),
             },
         }
@@ -284,7 +289,7 @@ pub fn merge(paths: &[PathBuf]) -> anyhow::Result<Merged> {
     }
     let front = pareto_front(&pts);
     for (row, on) in cells.iter_mut().zip(&front) {
-        row[c_pareto] = if *on { "yes" } else { "no" }.into();
+        row[c_pareto] = yes_no(*on).into();
     }
     let bytes = match first.rows {
         Rows::Csv(_) => {
@@ -305,7 +310,7 @@ pub fn merge(paths: &[PathBuf]) -> anyhow::Result<Merged> {
                 let p = &first.columns[c_pareto];
                 let v = match m.get(p) {
                     Some(Value::Bool(_)) => Value::Bool(*on),
-                    _ => Value::String(if *on { "yes" } else { "no" }.into()),
+                    _ => Value::String(yes_no(*on).into()),
                 };
                 m.insert(p.clone(), v);
                 out.push(Value::Object(m));
@@ -321,4 +326,80 @@ pub fn merge(paths: &[PathBuf]) -> anyhow::Result<Merged> {
         cells,
         bytes,
     })
+}
+
+impl Merged {
+    /// The merged rows as the sweep builds them (for its answer), read back from their cells.
+    pub fn rows(&self) -> anyhow::Result<Vec<SweepRow>> {
+        let col = |name: &str| {
+            self.columns
+                .iter()
+                .position(|c| c == name)
+                .ok_or_else(|| anyhow!("merged rows lack the `{name}` column"))
+        };
+        let mut out = Vec::with_capacity(self.cells.len());
+        for r in &self.cells {
+            let text = |name: &str| -> anyhow::Result<String> { Ok(r[col(name)?].clone()) };
+            let num = |name: &str| -> anyhow::Result<f64> {
+                let t = text(name)?;
+                t.parse().map_err(|_| anyhow!("{}: bad {name} `{t}`", r[0]))
+            };
+            let int = |name: &str| -> anyhow::Result<u64> {
+                let t = text(name)?;
+                t.parse().map_err(|_| anyhow!("{}: bad {name} `{t}`", r[0]))
+            };
+            let mut formats = rtl_model::DatapathConfig::default().formats;
+            for reg in in_csv_order() {
+                let t = text(reg.column)?;
+                formats[reg.id] = t
+                    .parse()
+                    .map_err(|e| anyhow!("{}: bad {} `{t}`: {e}", r[0], reg.column))?;
+            }
+            out.push(SweepRow {
+                config: text("config")?,
+                label: text("label")?,
+                formats,
+                h: text("h")?,
+                iter: text("iter")?,
+                rounding: text("rounding")?,
+                overflow: text("overflow")?,
+                cost_bits: int("cost_bits")?,
+                max_err_vec: num("max_err_vec")?,
+                mean_err_vec: num("mean_err_vec")?,
+                rms_err_vec: num("rms_err_vec")?,
+                p999_err_vec: num("p999_err_vec")?,
+                max_err_ang_deg: num("max_err_ang_deg")?,
+                max_err_len: num("max_err_len")?,
+                max_err_lsb8: num("max_err_lsb8")?,
+                overflows: int("overflows")?,
+                overflow_regs: text("overflow_regs")?,
+                floor_max_err_vec: num("floor_max_err_vec")?,
+                floor_max_err_ang_deg: num("floor_max_err_ang_deg")?,
+                floor_max_err_lsb8: num("floor_max_err_lsb8")?,
+                bound_err_vec: num("bound_err_vec")?,
+                pixels: int("pixels")?,
+                pareto: text("pareto")? == yes_no(true),
+                meets_target: match text("meets_target")?.as_str() {
+                    "" => None,
+                    t => Some(t == yes_no(true)),
+                },
+            });
+        }
+        Ok(out)
+    }
+
+    /// The sweep's target, from its definition.
+    pub fn target(&self) -> anyhow::Result<Option<Target>> {
+        let Some(t) = &self.definition.target else {
+            return Ok(None);
+        };
+        let bad = || anyhow!("the shards' target `{t}` is not one this version reads");
+        let (flag, x) = t.split_once(' ').ok_or_else(bad)?;
+        let x: f64 = x.parse().map_err(|_| bad())?;
+        match flag {
+            "--target-lsb8" => Ok(Some(Target::Lsb8(x))),
+            "--target-ang-deg" => Ok(Some(Target::AngDeg(x))),
+            _ => Err(bad()),
+        }
+    }
 }

@@ -1,6 +1,7 @@
 //! Word-width exploration: many design points over one workload, against slerp.
 
 pub mod accum;
+pub mod answer;
 pub mod axes;
 pub mod bound;
 pub mod cost;
