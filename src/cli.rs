@@ -24,7 +24,7 @@ pub enum Command {
     /// Run one span through the datapath and print every pixel beside slerp.
     Span(commands::span::SpanArgs),
     /// Word-width exploration: sweep register formats against slerp (no flags: the embedded default).
-    Sweep(commands::sweep::SweepArgs),
+    Sweep(Box<commands::sweep::SweepArgs>),
     /// Combine the outputs of `sweep --shard K/N` into the one-machine output.
     Merge(commands::merge::MergeArgs),
     /// Write a VCD trace of the cycle driver (and a GTKWave savefile beside it).
@@ -53,7 +53,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Paper(a) => commands::paper::run(a),
         Command::Span(a) => commands::span::run(a),
         Command::Config(a) => commands::config::run(a),
-        Command::Sweep(a) => commands::sweep::run(a),
+        Command::Sweep(a) => commands::sweep::run(*a),
         Command::Merge(a) => commands::merge::run(a),
         Command::Trace(a) => commands::trace::run(a),
         Command::Golden(a) => commands::golden::run(a),

@@ -142,10 +142,11 @@ impl Stats {
     }
 }
 
-/// Running sums, maxima, histogram and overflow counts: of one group of spans, or of every
-/// group so far.
+/// Running sums, maxima, histogram and overflow counts: of one group of spans (`Group`, whose
+/// pixels' buckets are listed, not counted, since a group has few pixels and its buckets may
+/// spread widely), or of every group so far (`Total`, a [`Hist`]).
 #[derive(Clone, Debug, Default)]
-pub struct Accum {
+pub struct Accum<H = Hist> {
     sum: f64,
     sumsq: f64,
     max_vec: f64,
@@ -153,10 +154,32 @@ pub struct Accum {
     max_len: f64,
     pixels: u64,
     pub overflow: SpanOverflow,
-    hist: Hist,
+    hist: H,
 }
 
-impl Accum {
+/// A group's accumulator: its pixels' buckets, in pixel order.
+pub type GroupAccum = Accum<Vec<u32>>;
+
+/// Where an accumulator puts a pixel's error bucket.
+pub trait Buckets: Default {
+    fn put(&mut self, bucket: usize);
+}
+
+impl Buckets for Hist {
+    #[inline]
+    fn put(&mut self, b: usize) {
+        self.add_count(b, 1);
+    }
+}
+
+impl Buckets for Vec<u32> {
+    #[inline]
+    fn put(&mut self, b: usize) {
+        self.push(b as u32);
+    }
+}
+
+impl<H: Buckets> Accum<H> {
     #[inline]
     pub fn add(&mut self, e: PixelError) {
         self.sum += e.vec;
@@ -165,12 +188,27 @@ impl Accum {
         self.max_ang = self.max_ang.max(e.ang_deg);
         self.max_len = self.max_len.max(e.len);
         self.pixels += 1;
-        self.hist.add(e.vec);
+        self.hist.put(Hist::bucket(e.vec));
     }
+}
 
+impl Accum {
     /// Add the next group's accumulator: callers merge groups in workload order, which fixes
     /// the order of the floating-point sums.
+    pub fn merge_group(&mut self, g: &GroupAccum) {
+        self.merge_sums(g);
+        for &b in &g.hist {
+            self.hist.add_count(b as usize, 1);
+        }
+    }
+
+    /// Add another total (of the following spans).
     pub fn merge(&mut self, g: &Accum) {
+        self.merge_sums(g);
+        self.hist.merge(&g.hist);
+    }
+
+    fn merge_sums<H>(&mut self, g: &Accum<H>) {
         self.sum += g.sum;
         self.sumsq += g.sumsq;
         self.max_vec = self.max_vec.max(g.max_vec);
@@ -178,7 +216,6 @@ impl Accum {
         self.max_len = self.max_len.max(g.max_len);
         self.pixels += g.pixels;
         self.overflow.merge(&g.overflow);
-        self.hist.merge(&g.hist);
     }
 
     pub fn finish(&self) -> Stats {
@@ -268,8 +305,13 @@ mod tests {
             ba.merge(&a);
             let mut ab = a.clone();
             ab.merge(&b);
+            let mut g = GroupAccum::default();
+            for &x in &v { g.add(px(x)); }
+            let mut grouped = Accum::default();
+            grouped.merge_group(&g);
             prop_assert_eq!(&ab.hist, &whole.hist);
             prop_assert_eq!(&ba.hist, &whole.hist);
+            prop_assert_eq!(&grouped.hist, &whole.hist);
             let got = whole.finish().p999_err_vec;
             let want = exact_p999(&mut v.clone());
             prop_assert!(got >= want && got <= want * (1.0 + P999_REL_ERR), "{} vs {}", got, want);

@@ -93,7 +93,7 @@ pub fn run(
             .iter()
             .map(|p| {
                 Datapath::new(p.cfg.clone())
-                    .map(|dp| (Evaluator::Point(dp), Accum::default()))
+                    .map(|dp| (Evaluator::Point(Box::new(dp)), Accum::default()))
                     .map_err(|e| anyhow!("design point {} ({}): {e}", p.index, p.label))
             })
             .collect::<anyhow::Result<_>>()?;

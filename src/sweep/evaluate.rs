@@ -3,7 +3,7 @@
 //! that runs over it.
 
 pub use super::accum::Stats;
-use super::accum::{Accum, GROUP};
+use super::accum::{Accum, GroupAccum, GROUP};
 use crate::metrics::PixelError;
 use crate::reference::{slerp, Coefficients, V3};
 use crate::workload::{t_of, SpanF64, Workload};
@@ -68,14 +68,14 @@ pub fn chunks(w: &dyn Workload, chunk_spans: usize) -> impl Iterator<Item = Chun
 
 /// What runs over the spans: a design point, or the float algorithm (the error floor).
 pub enum Evaluator {
-    Point(Datapath),
+    Point(Box<Datapath>),
     Float { h: HMethod, iter: IterMethod },
 }
 
 impl Evaluator {
     /// One group's accumulator (`out` is scratch space for a span's normals).
-    fn group(&self, g: &Group, out: &mut Vec<V3>) -> Accum {
-        let mut acc = Accum::default();
+    fn group(&self, g: &Group, out: &mut Vec<V3>) -> GroupAccum {
+        let mut acc = GroupAccum::default();
         let mut base = 0;
         for s in &g.spans {
             out.clear();
@@ -102,20 +102,20 @@ impl Evaluator {
 
     /// Run over one chunk, its groups in parallel, and add them to `acc` in order.
     pub fn run_chunk(&self, c: &Chunk, acc: &mut Accum) {
-        let parts: Vec<Accum> = c
+        let parts: Vec<GroupAccum> = c
             .groups
             .par_iter()
             .map_init(Vec::new, |out, g| self.group(g, out))
             .collect();
         for p in &parts {
-            acc.merge(p);
+            acc.merge_group(p);
         }
     }
 }
 
 /// The design point's statistics over the workload, streamed chunk by chunk.
 pub fn evaluate(dp: &Datapath, w: &dyn Workload) -> Stats {
-    over_workload(&Evaluator::Point(dp.clone()), w)
+    over_workload(&Evaluator::Point(Box::new(dp.clone())), w)
 }
 
 /// The float algorithm's statistics (same h and iteration, nothing quantized): the error floor.
