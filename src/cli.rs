@@ -27,6 +27,8 @@ pub enum Command {
     Sweep(Box<commands::sweep::SweepArgs>),
     /// Combine the outputs of `sweep --shard K/N` into the one-machine output.
     Merge(commands::merge::MergeArgs),
+    /// The cheapest per-register word widths that meet an error target (greedy, validated).
+    Optimize(commands::optimize::OptimizeArgs),
     /// Write a VCD trace of the cycle driver (and a GTKWave savefile beside it).
     Trace(commands::trace::TraceArgs),
     /// Golden vectors for RTL testbenches and bit-accuracy regression: write, --check, --update.
@@ -40,8 +42,10 @@ pub fn main() -> ExitCode {
     let cli = Cli::parse();
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
+        // A reader that went away (`| head`) ends the program quietly, as SIGPIPE would.
+        Err(e) if crate::output::stdout::is_closed_pipe(&e) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("Error: {e:#}");
+            crate::output::stdout::note(&format!("Error: {e:#}"));
             ExitCode::from(crate::error::exit_code(&e))
         }
     }
@@ -55,6 +59,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Config(a) => commands::config::run(a),
         Command::Sweep(a) => commands::sweep::run(*a),
         Command::Merge(a) => commands::merge::run(a),
+        Command::Optimize(a) => commands::optimize::run(a),
         Command::Trace(a) => commands::trace::run(a),
         Command::Golden(a) => commands::golden::run(a),
     }

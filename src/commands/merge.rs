@@ -1,6 +1,7 @@
 //! `spanshade merge`: shard outputs of one sweep into the one-machine output.
 
-use crate::atomic_file::{check_writable, write_atomic};
+use crate::output::file::{check_writable, write_file};
+use crate::output::stdout::note_raw;
 use crate::sweep::answer::answer;
 use crate::sweep::merge::merge;
 use std::path::PathBuf;
@@ -24,17 +25,17 @@ pub fn run(a: MergeArgs) -> anyhow::Result<()> {
     }
     let m = merge(&a.shards)?;
     match &a.output {
-        Some(p) => write_atomic(p, &m.bytes, "--output")?,
+        Some(p) => write_file(p, "--output", &m.bytes)?,
         None => super::print_bytes(&m.bytes)?,
     }
     if !a.quiet {
         let rows = m.rows()?;
-        eprint!(
+        note_raw(&format!(
             "merged {} shards, {} design points{}",
             a.shards.len(),
             rows.len(),
             answer(&rows, m.target()?, &m.definition.workload)
-        );
+        ));
     }
     Ok(())
 }

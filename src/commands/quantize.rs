@@ -1,5 +1,6 @@
 //! `spanshade quantize FORMAT VALUE...`: what a decimal value becomes in a fixed-point format.
 
+use crate::output::stdout::note;
 use crate::output::{render, OutputFormat};
 use anyhow::{anyhow, Context};
 use rtl_model::fixed_point::{Format, Fx, OverflowMode, Rounding};
@@ -83,7 +84,7 @@ pub fn run(a: QuantizeArgs) -> anyhow::Result<()> {
         .map(|v| quantize_row(fmt, v, a.rounding, a.overflow))
         .collect::<anyhow::Result<Vec<_>>>()?;
     for (r, mode) in rows.iter().filter_map(|r| r.overflow.map(|m| (r, m))) {
-        eprintln!(
+        note(&format!(
             "warning: {} overflows {} (range [{}, {}]); {} gives {}",
             r.value,
             fmt,
@@ -91,7 +92,7 @@ pub fn run(a: QuantizeArgs) -> anyhow::Result<()> {
             fmt.max_value(),
             mode,
             r.quantized
-        );
+        ));
     }
     super::print_bytes(&render(a.format_out, &rows)?)
 }

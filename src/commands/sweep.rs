@@ -1,7 +1,8 @@
 //! `spanshade sweep`: word-width exploration against slerp.
 
-use crate::atomic_file::{check_writable, write_atomic};
 use crate::design::load_config;
+use crate::output::file::{check_writable, Incremental};
+use crate::output::stdout::{note, note_raw};
 use crate::output::{render, OutputFormat};
 use crate::progress::Progress;
 use crate::sweep::answer::answer;
@@ -69,7 +70,9 @@ pub struct SweepArgs {
     /// Output: a table, CSV (one row per design point) or JSON (the same fields).
     #[arg(long, value_enum, default_value_t)]
     pub format: OutputFormat,
-    /// Write the output to FILE (atomically, and re-written as results come in) instead of stdout.
+    /// Write the output to FILE instead of stdout. While the sweep runs, the results so far are
+    /// re-written to FILE.partial; FILE itself appears (atomically, replacing any old one) only
+    /// when the sweep has finished. A device or FIFO is written once, at the end.
     #[arg(long, value_name = "FILE")]
     pub output: Option<PathBuf>,
     /// Draw max error against cost to FILE.svg or FILE.png.
@@ -274,10 +277,10 @@ pub fn run(a: SweepArgs) -> anyhow::Result<()> {
 fn execute(a: &SweepArgs, plan: &SweepPlan) -> anyhow::Result<()> {
     let workload = a.workload.build()?;
     if plan.is_default && !a.quiet {
-        eprintln!(
+        note(&format!(
             "spanshade sweep: the embedded default (--frac {DEFAULT_FRAC} --h {DEFAULT_H} --target-lsb8 {DEFAULT_TARGET_LSB8}); {} design points",
             plan.points.len()
-        );
+        ));
     }
     let opts = EngineOptions {
         chunk_spans: a.chunk_spans.unwrap_or(engine::DEFAULT_CHUNK_SPANS),
@@ -294,7 +297,7 @@ fn execute(a: &SweepArgs, plan: &SweepPlan) -> anyhow::Result<()> {
         }
     };
     let mut results: Vec<PointResult> = Vec::with_capacity(plan.points.len());
-    let mut partial = PartialOutput::new(a.output.as_deref(), a.format, plan);
+    let mut partial = PartialOutput::new(a.output.as_deref(), a.format, plan)?;
     engine::run(
         &plan.points,
         workload.as_ref(),
@@ -325,17 +328,17 @@ fn execute(a: &SweepArgs, plan: &SweepPlan) -> anyhow::Result<()> {
             (ans, bytes)
         }
     };
-    match &a.output {
-        Some(p) => {
-            write_atomic(p, &bytes, "--output")?;
+    match partial.out {
+        Some(out) => {
+            out.finish(&bytes)?;
             if !a.quiet {
-                eprint!("{ans}");
+                note_raw(&ans);
             }
         }
         None => super::print_bytes(&bytes)?,
     }
     if a.format != OutputFormat::Table && a.output.is_none() && !a.quiet {
-        eprint!("{ans}");
+        note_raw(&ans);
     }
     if let Some(p) = &a.plot {
         let t = plan.target.and_then(|t| match t {
@@ -347,12 +350,12 @@ fn execute(a: &SweepArgs, plan: &SweepPlan) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// The output file while the sweep runs: rewritten whole with the rows so far (a valid file at
-/// every moment), but only when the last rewrite is ten times its own cost in the past, so that
-/// rewriting costs at most a tenth of the run however many rows there are.
-/// A shard's partial file has no end line, so that `merge` refuses it.
+/// The output file while the sweep runs (`FILE.partial`, see `output::file::Incremental`):
+/// rewritten whole with the rows so far, but only when the last rewrite is ten times its own
+/// cost in the past, so that rewriting costs at most a tenth of the run however many rows there
+/// are. A shard's partial file has no end line, so that `merge` refuses it.
 struct PartialOutput<'a> {
-    path: Option<&'a Path>,
+    out: Option<Incremental>,
     format: OutputFormat,
     plan: &'a SweepPlan,
     last: Instant,
@@ -360,18 +363,18 @@ struct PartialOutput<'a> {
 }
 
 impl<'a> PartialOutput<'a> {
-    fn new(path: Option<&'a Path>, format: OutputFormat, plan: &'a SweepPlan) -> Self {
-        PartialOutput {
-            path,
+    fn new(path: Option<&Path>, format: OutputFormat, plan: &'a SweepPlan) -> anyhow::Result<Self> {
+        Ok(PartialOutput {
+            out: path.map(|p| Incremental::new(p, "--output")).transpose()?,
             format,
             plan,
             last: Instant::now(),
             wait: Duration::from_millis(250),
-        }
+        })
     }
 
     fn update(&mut self, so_far: &[PointResult]) -> anyhow::Result<()> {
-        let Some(path) = self.path else {
+        let Some(out) = self.out.as_ref().filter(|o| o.partial().is_some()) else {
             return Ok(());
         };
         if self.last.elapsed() < self.wait {
@@ -386,7 +389,7 @@ impl<'a> PartialOutput<'a> {
         if let (Some(h), OutputFormat::Csv) = (&self.plan.shard, self.format) {
             bytes.truncate(bytes.len() - shard::csv_trailer(h).len());
         }
-        write_atomic(path, &bytes, "--output")?;
+        out.update(&bytes)?;
         self.last = Instant::now();
         self.wait = Duration::from_millis(250).max(10 * start.elapsed());
         Ok(())

@@ -113,20 +113,45 @@ impl Evaluator {
     }
 }
 
-/// The design point's statistics over the workload, streamed chunk by chunk.
-pub fn evaluate(dp: &Datapath, w: &dyn Workload) -> Stats {
+/// A workload held in memory with its reference, chunk by chunk, for callers that run many
+/// design points over it one at a time (the optimizer). Its memory grows with the workload;
+/// the sweep streams instead ([`super::engine`]).
+pub struct Prepared {
+    pub chunks: Vec<Chunk>,
+    pub max_angle_deg: f64,
+    pub max_len: u32,
+    pub description: String,
+}
+
+impl Prepared {
+    pub fn new(w: &dyn Workload) -> Prepared {
+        Prepared {
+            chunks: chunks(w, super::engine::DEFAULT_CHUNK_SPANS).collect(),
+            max_angle_deg: w.max_angle_deg(),
+            max_len: w.max_len(),
+            description: w.describe(),
+        }
+    }
+
+    pub fn pixels(&self) -> usize {
+        self.chunks.iter().map(Chunk::pixels).sum()
+    }
+}
+
+/// The design point's statistics over the workload.
+pub fn evaluate(dp: &Datapath, w: &Prepared) -> Stats {
     over_workload(&Evaluator::Point(Box::new(dp.clone())), w)
 }
 
 /// The float algorithm's statistics (same h and iteration, nothing quantized): the error floor.
-pub fn evaluate_float(h: &HMethod, iter: IterMethod, w: &dyn Workload) -> Stats {
+pub fn evaluate_float(h: &HMethod, iter: IterMethod, w: &Prepared) -> Stats {
     over_workload(&Evaluator::Float { h: h.clone(), iter }, w)
 }
 
-fn over_workload(e: &Evaluator, w: &dyn Workload) -> Stats {
+fn over_workload(e: &Evaluator, w: &Prepared) -> Stats {
     let mut acc = Accum::default();
-    for c in chunks(w, super::engine::DEFAULT_CHUNK_SPANS) {
-        e.run_chunk(&c, &mut acc);
+    for c in &w.chunks {
+        e.run_chunk(c, &mut acc);
     }
     acc.finish()
 }
