@@ -29,6 +29,10 @@ pub enum Command {
     Trace(commands::trace::TraceArgs),
     /// Golden vectors for RTL testbenches and bit-accuracy regression: write, --check, --update.
     Golden(commands::golden::GoldenArgs),
+    /// Render a mesh from the datapath's normals and from slerp's: PNGs, error heatmap, montage.
+    Render(commands::render::RenderArgs),
+    /// The spans a mesh gives the unit: count, length and angle histograms.
+    Spans(commands::spans::SpansArgs),
     /// Print a design point (the default, or the one the flags describe) as TOML.
     Config(commands::config::ConfigArgs),
 }
@@ -54,5 +58,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Sweep(a) => commands::sweep::run(a),
         Command::Trace(a) => commands::trace::run(a),
         Command::Golden(a) => commands::golden::run(a),
+        Command::Render(a) => commands::render::run(a),
+        Command::Spans(a) => commands::spans::run(a),
     }
 }

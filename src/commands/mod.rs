@@ -4,7 +4,9 @@ pub mod config;
 pub mod golden;
 pub mod paper;
 pub mod quantize;
+pub mod render;
 pub mod span;
+pub mod spans;
 pub mod sweep;
 pub mod trace;
 

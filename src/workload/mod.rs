@@ -5,6 +5,7 @@
 
 pub mod args;
 mod grid;
+pub mod mesh;
 mod random;
 
 pub use grid::GridWorkload;

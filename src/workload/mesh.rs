@@ -1,0 +1,192 @@
+//! `mesh:SPEC`: spans from rasterizing a mesh, and the flags that say how (image size, view).
+//! The same flags serve `sweep --workload mesh:...`, `spans` and `render`.
+
+use super::{SpanF64, Workload};
+use crate::mesh::{rasterize, Camera, MeshSpec, Raster, View};
+use crate::mesh::{Mesh, MeshReport};
+use anyhow::{anyhow, bail};
+
+pub const DEFAULT_SIZE: u32 = 512;
+/// Largest image side: 16384² pixels is 256M normals.
+pub const MAX_SIZE: u32 = 16384;
+
+/// How a mesh is seen: the image size and the camera.
+#[derive(clap::Args, Debug, Clone)]
+pub struct ViewArgs {
+    /// Image width in pixels for mesh workloads and pictures (1 to 16384).
+    #[arg(long, default_value_t = DEFAULT_SIZE)]
+    pub width: u32,
+    /// Image height in pixels (1 to 16384).
+    #[arg(long, default_value_t = DEFAULT_SIZE)]
+    pub height: u32,
+    /// Camera: azimuth and elevation around the mesh in degrees, optionally its distance in
+    /// bounding radii (default: the mesh just fits), AZ,EL[,DIST].
+    #[arg(
+        long,
+        value_name = "AZ,EL[,DIST]",
+        default_value = "20,20",
+        allow_hyphen_values = true
+    )]
+    pub view: String,
+}
+
+/// A mesh and how it is seen (`spans`, `render`).
+#[derive(clap::Args, Debug, Clone)]
+pub struct MeshArgs {
+    /// The mesh: scene (a sphere and a torus, embedded), sphere[:RINGS], torus[:RINGS], or a
+    /// Wavefront .obj file.
+    #[arg(long, value_name = "SPEC", default_value = "scene")]
+    pub mesh: String,
+    #[command(flatten)]
+    pub view: ViewArgs,
+}
+
+impl ViewArgs {
+    pub fn validate(&self) -> anyhow::Result<View> {
+        for (flag, v) in [("--width", self.width), ("--height", self.height)] {
+            if v == 0 || v > MAX_SIZE {
+                bail!("{flag} {v}: must be 1 to {MAX_SIZE} pixels");
+            }
+        }
+        let parts: Vec<&str> = self.view.split(',').collect();
+        if !(2..=3).contains(&parts.len()) {
+            bail!("--view `{}`: expected AZ,EL or AZ,EL,DIST", self.view);
+        }
+        let mut v = [0.0; 3];
+        for (k, p) in parts.iter().enumerate() {
+            v[k] = p
+                .trim()
+                .parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| anyhow!("--view `{}`: `{p}` is not a finite number", self.view))?;
+        }
+        if !(v[1] > -90.0 && v[1] < 90.0) {
+            bail!(
+                "--view `{}`: the elevation {} must be between -90 and 90 degrees (exclusive)",
+                self.view,
+                v[1]
+            );
+        }
+        let distance = if parts.len() == 3 {
+            if !(v[2] > 1.0 && v[2] <= 1e6) {
+                bail!("--view `{}`: the distance {} must be above 1 bounding radius (outside the mesh) and at most 1e6", self.view, v[2]);
+            }
+            Some(v[2])
+        } else {
+            None
+        };
+        Ok(View {
+            azimuth_deg: v[0],
+            elevation_deg: v[1],
+            distance,
+        })
+    }
+}
+
+/// A mesh loaded and a camera fitted to it.
+pub struct Scene {
+    pub spec: MeshSpec,
+    pub mesh: Mesh,
+    pub report: MeshReport,
+    pub camera: Camera,
+}
+
+impl Scene {
+    /// Load `spec` (errors name `flag`) and place the camera.
+    pub fn load(spec: &str, flag: &str, view: &ViewArgs) -> anyhow::Result<Scene> {
+        let v = view.validate()?;
+        let spec: MeshSpec = spec.parse().map_err(|e| anyhow!("{flag}: {e}"))?;
+        let (mesh, report) = spec.load(flag)?;
+        let (c, r) = mesh.bounds();
+        let camera = Camera::fit(c, r, &v, view.width, view.height);
+        Ok(Scene {
+            spec,
+            mesh,
+            report,
+            camera,
+        })
+    }
+
+    pub fn rasterize(&self, max_len: u32) -> Raster {
+        rasterize(&self.mesh, &self.camera, max_len)
+    }
+
+    /// One line: the mesh, what was dropped, the image.
+    pub fn describe(&self) -> String {
+        format!(
+            "mesh {}: {} triangles{}{}, {}x{} px",
+            self.spec,
+            self.report.triangles,
+            if self.report.degenerate > 0 {
+                format!(" ({} zero-area dropped)", self.report.degenerate)
+            } else {
+                String::new()
+            },
+            if self.report.normals_computed > 0 {
+                format!(", {} vertex normals computed", self.report.normals_computed)
+            } else {
+                String::new()
+            },
+            self.camera.width,
+            self.camera.height
+        )
+    }
+}
+
+/// The spans of a rasterized mesh as a sweep workload (every front-facing span, hidden or not:
+/// the unit shades them all before the depth test).
+pub struct MeshWorkload {
+    description: String,
+    spans: Vec<SpanF64>,
+    max_angle_deg: f64,
+    max_len: u32,
+}
+
+impl MeshWorkload {
+    pub fn new(spec: &str, view: &ViewArgs, max_len: u32) -> anyhow::Result<MeshWorkload> {
+        let scene = Scene::load(spec, "--workload mesh:", view)?;
+        let raster = scene.rasterize(max_len);
+        if raster.spans.is_empty() {
+            bail!(
+                "--workload mesh:{spec}: no span is visible from --view {}",
+                view.view
+            );
+        }
+        let spans: Vec<SpanF64> = raster
+            .spans
+            .iter()
+            .map(|s| SpanF64 {
+                nl: s.nl,
+                np: s.np,
+                len: s.len,
+            })
+            .collect();
+        let max_angle_deg = spans
+            .iter()
+            .map(|s| crate::reference::vec3::angle_deg(s.nl, s.np))
+            .fold(0.0, f64::max);
+        let longest = spans.iter().map(|s| s.len).max().unwrap_or(1);
+        Ok(MeshWorkload {
+            description: format!("{}, {} spans", scene.describe(), spans.len()),
+            spans,
+            max_angle_deg,
+            max_len: longest.max(2).min(max_len.max(2)),
+        })
+    }
+}
+
+impl Workload for MeshWorkload {
+    fn describe(&self) -> String {
+        self.description.clone()
+    }
+    fn max_angle_deg(&self) -> f64 {
+        self.max_angle_deg
+    }
+    fn max_len(&self) -> u32 {
+        self.max_len
+    }
+    fn spans(&self) -> Vec<SpanF64> {
+        self.spans.clone()
+    }
+}
