@@ -59,6 +59,9 @@ pub struct RenderRow {
     pub max_levels: u8,
     pub mean_levels: f64,
     pub p999_levels: u8,
+    /// The float quadratic (nothing quantized): the floor of the algorithm itself.
+    pub floor_max_levels: u8,
+    pub floor_mean_levels: f64,
     pub spans: u64,
     pub spans_run: u64,
     pub overflows: String,
@@ -136,6 +139,8 @@ fn row(point: String, f: &Frame) -> RenderRow {
         max_levels: s.max_levels,
         mean_levels: s.mean_levels,
         p999_levels: s.p999_levels,
+        floor_max_levels: s.floor_max_levels,
+        floor_mean_levels: s.floor_mean_levels,
         spans: s.spans,
         spans_run: s.spans_run,
         overflows: if ovf.is_empty() { "none".into() } else { ovf },
@@ -144,7 +149,12 @@ fn row(point: String, f: &Frame) -> RenderRow {
 
 pub fn run(a: RenderArgs) -> anyhow::Result<()> {
     let main_cfg = a.design.resolve()?;
-    let mut points = vec![("this design point".to_string(), main_cfg)];
+    let main_label = if main_cfg == DatapathConfig::default() {
+        "default design point"
+    } else {
+        "this design point"
+    };
+    let mut points = vec![(main_label.to_string(), main_cfg)];
     for p in &a.point {
         points.push((p.trim().to_string(), point_config(p)?));
     }

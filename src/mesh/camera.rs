@@ -2,7 +2,7 @@
 //! viewport. Camera space is right-handed (x right, y up, the viewer looking down -z); the
 //! spans' normals are given in it, so lights fixed to the camera see the same scene at any view.
 
-use crate::reference::vec3::{cross, dot, normalize, sub};
+use crate::reference::vec3::{cross, dot, norm, normalize, sub};
 use crate::reference::V3;
 
 /// Vertical field of view (of the shorter image side), degrees.
@@ -18,7 +18,7 @@ pub struct View {
     pub azimuth_deg: f64,
     /// Degrees above the horizontal, in (-90, 90).
     pub elevation_deg: f64,
-    /// Distance from the mesh centre in bounding radii; `None`: the mesh just fits.
+    /// Distance from the mesh centre in bounding radii; `None`: the mesh just fills the frame.
     pub distance: Option<f64>,
 }
 
@@ -54,27 +54,64 @@ pub struct Camera {
 }
 
 impl Camera {
-    /// A camera on `view` around a bounding sphere (`centre`, `radius`), for a `width`×`height`
-    /// image.
-    pub fn fit(centre: V3, radius: f64, view: &View, width: u32, height: u32) -> Camera {
+    /// A camera on `view` looking at the centre of `points`' bounding box, for a
+    /// `width`×`height` image. With no distance given it backs off just far enough that every
+    /// point falls inside the frame with a small margin.
+    pub fn fit(points: &[V3], view: &View, width: u32, height: u32) -> Camera {
+        let mut lo = [f64::INFINITY; 3];
+        let mut hi = [f64::NEG_INFINITY; 3];
+        for p in points {
+            for k in 0..3 {
+                lo[k] = lo[k].min(p[k]);
+                hi[k] = hi[k].max(p[k]);
+            }
+        }
+        let centre = if points.is_empty() {
+            [0.0; 3]
+        } else {
+            [0, 1, 2].map(|k| 0.5 * (lo[k] + hi[k]))
+        };
+        let radius = points
+            .iter()
+            .map(|&p| norm(sub(p, centre)))
+            .fold(0.0, f64::max);
         let radius = if radius > 0.0 { radius } else { 1.0 };
         let half_fov = (FOV_DEG / 2.0).to_radians();
-        let dist = view.distance.unwrap_or(1.0 / half_fov.sin()) * radius;
         let (az, el) = (
             view.azimuth_deg.to_radians(),
             view.elevation_deg.to_radians(),
         );
         let dir = [el.cos() * az.sin(), el.sin(), el.cos() * az.cos()];
-        let eye = [0, 1, 2].map(|k| centre[k] + dist * dir[k]);
-        let back = normalize(sub(eye, centre));
+        let back = dir;
         let right = normalize(cross([0.0, 1.0, 0.0], back));
         let up = cross(back, right);
+        let focal_px = 0.5 * width.min(height) as f64 / half_fov.tan();
+        let dist = match view.distance {
+            Some(d) => d * radius,
+            None => {
+                // Every point at |x|/(dist - z)·focal ≤ 0.45·width (and the same for y), where
+                // (x, y, z) is its offset from the centre in camera axes.
+                let (tx, ty) = (
+                    0.45 * width as f64 / focal_px,
+                    0.45 * height as f64 / focal_px,
+                );
+                points
+                    .iter()
+                    .map(|&p| {
+                        let o = sub(p, centre);
+                        let (x, y, z) = (dot(o, right), dot(o, up), dot(o, back));
+                        (z + x.abs() / tx).max(z + y.abs() / ty)
+                    })
+                    .fold(1.05 * radius, f64::max)
+            }
+        };
+        let eye = [0, 1, 2].map(|k| centre[k] + dist * dir[k]);
         Camera {
             eye,
             right,
             up,
             back,
-            focal_px: 0.5 * width.min(height) as f64 / half_fov.tan(),
+            focal_px,
             near: NEAR_FRACTION * radius,
             width,
             height,

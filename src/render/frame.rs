@@ -8,7 +8,7 @@
 
 use super::shade::Shader;
 use crate::mesh::raster::Raster;
-use crate::reference::slerp;
+use crate::reference::{slerp, Coefficients};
 use crate::workload::t_of;
 use anyhow::anyhow;
 use rayon::prelude::*;
@@ -30,6 +30,12 @@ pub struct FrameStats {
     pub mean_levels: f64,
     /// 99.9th percentile (nearest rank) over the covered pixels.
     pub p999_levels: u8,
+    /// The error floor: the same statistics for the float quadratic (the paper's algorithm with
+    /// nothing quantized, same h and iteration method). Where the fixed-point numbers are near
+    /// these, more bits stop helping.
+    pub floor_differing: u64,
+    pub floor_max_levels: u8,
+    pub floor_mean_levels: f64,
     /// Spans the rasterizer made, and those that own a pixel and so ran.
     pub spans: u64,
     pub spans_run: u64,
@@ -73,6 +79,7 @@ pub fn visibility(r: &Raster) -> Vec<u32> {
 
 struct RowStats {
     hist: [u64; 256],
+    floor_hist: [u64; 256],
     spans_run: u64,
     pixels_run: u64,
     overflow: SpanOverflow,
@@ -83,6 +90,7 @@ impl Default for RowStats {
     fn default() -> Self {
         RowStats {
             hist: [0; 256],
+            floor_hist: [0; 256],
             spans_run: 0,
             pixels_run: 0,
             overflow: SpanOverflow::default(),
@@ -122,6 +130,7 @@ pub fn render_frame(dp: &Datapath, raster: &Raster, shader: &Shader) -> anyhow::
         ));
     }
     let lsb = dp.format(RegId::N).lsb();
+    let cfg = dp.config();
     let mut fixed = vec![0u8; w * h * 3];
     let mut reference = vec![0u8; w * h * 3];
     let mut error = vec![None; w * h];
@@ -132,6 +141,7 @@ pub fn render_frame(dp: &Datapath, raster: &Raster, shader: &Shader) -> anyhow::
         .enumerate()
         .map(|(y, ((fx_row, ref_row), err_row))| {
             let mut st = RowStats::default();
+            let mut floor = Vec::new();
             for px in fx_row
                 .chunks_exact_mut(3)
                 .chain(ref_row.chunks_exact_mut(3))
@@ -153,6 +163,7 @@ pub fn render_frame(dp: &Datapath, raster: &Raster, shader: &Shader) -> anyhow::
                 st.in_overflows += input.in_overflows as u64;
                 st.spans_run += 1;
                 st.pixels_run += s.len as u64;
+                Coefficients::new(s.nl, s.np, &cfg.h).pixels(cfg.iter, s.len as usize, &mut floor);
                 let mut i = 0u32;
                 let ovf = dp.run_span_with(&input, |raw| {
                     if mine[i as usize] == tag {
@@ -165,6 +176,9 @@ pub fn render_frame(dp: &Datapath, raster: &Raster, shader: &Shader) -> anyhow::
                         let e = (0..3).map(|c| a[c].abs_diff(b[c])).max().unwrap_or(0);
                         err_row[x] = Some(e);
                         st.hist[e as usize] += 1;
+                        let fl = shader.shade(floor[i as usize]);
+                        let ef = (0..3).map(|c| fl[c].abs_diff(b[c])).max().unwrap_or(0);
+                        st.floor_hist[ef as usize] += 1;
                     }
                     i += 1;
                 });
@@ -174,6 +188,7 @@ pub fn render_frame(dp: &Datapath, raster: &Raster, shader: &Shader) -> anyhow::
         })
         .collect();
     let mut hist = [0u64; 256];
+    let mut floor_hist = [0u64; 256];
     let mut stats = FrameStats {
         spans: raster.spans.len() as u64,
         ..FrameStats::default()
@@ -183,12 +198,24 @@ pub fn render_frame(dp: &Datapath, raster: &Raster, shader: &Shader) -> anyhow::
         for (a, b) in hist.iter_mut().zip(r.hist.iter()) {
             *a += b;
         }
+        for (a, b) in floor_hist.iter_mut().zip(r.floor_hist.iter()) {
+            *a += b;
+        }
         stats.spans_run += r.spans_run;
         stats.pixels_run += r.pixels_run;
         stats.in_overflows += r.in_overflows;
         stats.overflow.merge(&r.overflow);
     }
-    fill_levels(&mut stats, &hist);
+    let floor = levels(&floor_hist);
+    stats.floor_differing = floor.differing;
+    stats.floor_max_levels = floor.max;
+    stats.floor_mean_levels = floor.mean;
+    let fixed_levels = levels(&hist);
+    stats.covered = fixed_levels.n;
+    stats.differing = fixed_levels.differing;
+    stats.max_levels = fixed_levels.max;
+    stats.mean_levels = fixed_levels.mean;
+    stats.p999_levels = fixed_levels.p999;
     Ok(Frame {
         width: raster.width,
         height: raster.height,
@@ -199,24 +226,37 @@ pub fn render_frame(dp: &Datapath, raster: &Raster, shader: &Shader) -> anyhow::
     })
 }
 
+#[derive(Default)]
+struct Levels {
+    n: u64,
+    differing: u64,
+    max: u8,
+    mean: f64,
+    p999: u8,
+}
+
 /// Max, mean, p99.9 (nearest rank) and the count of non-zero errors from a histogram of levels.
-fn fill_levels(stats: &mut FrameStats, hist: &[u64; 256]) {
+fn levels(hist: &[u64; 256]) -> Levels {
     let n: u64 = hist.iter().sum();
-    stats.covered = n;
-    stats.differing = n - hist[0];
     if n == 0 {
-        return;
+        return Levels::default();
     }
-    stats.max_levels = (0..256).rev().find(|&e| hist[e] > 0).unwrap_or(0) as u8;
     let sum: u64 = hist.iter().enumerate().map(|(e, &c)| e as u64 * c).sum();
-    stats.mean_levels = sum as f64 / n as f64;
     let rank = ((0.999 * n as f64).ceil() as u64).clamp(1, n);
     let mut seen = 0;
+    let mut p999 = 0;
     for (e, &c) in hist.iter().enumerate() {
         seen += c;
         if seen >= rank {
-            stats.p999_levels = e as u8;
+            p999 = e as u8;
             break;
         }
+    }
+    Levels {
+        n,
+        differing: n - hist[0],
+        max: (0..256).rev().find(|&e| hist[e] > 0).unwrap_or(0) as u8,
+        mean: sum as f64 / n as f64,
+        p999,
     }
 }

@@ -98,8 +98,7 @@ impl Scene {
         let v = view.validate()?;
         let spec: MeshSpec = spec.parse().map_err(|e| anyhow!("{flag}: {e}"))?;
         let (mesh, report) = spec.load(flag)?;
-        let (c, r) = mesh.bounds();
-        let camera = Camera::fit(c, r, &v, view.width, view.height);
+        let camera = Camera::fit(&mesh.positions, &v, view.width, view.height);
         Ok(Scene {
             spec,
             mesh,
