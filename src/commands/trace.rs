@@ -27,7 +27,7 @@ pub struct TraceArgs {
     #[arg(long, requires_all = ["nl", "np"])]
     pub len: Option<u64>,
     /// Without --nl/--np/--len: a seeded workload streamed back to back.
-    #[arg(long, value_enum, default_value = "random")]
+    #[arg(long, default_value = "random", value_name = "random|grid|mesh:SPEC")]
     pub workload: WorkloadKind,
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
@@ -69,6 +69,7 @@ pub fn run(a: TraceArgs) -> anyhow::Result<()> {
                 spans: a.spans,
                 max_angle: a.max_angle,
                 max_len: a.max_len,
+                view: Default::default(),
             };
             w.build()?.spans()
         }

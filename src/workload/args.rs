@@ -1,5 +1,6 @@
 //! The workload flags (`--workload`, `--seed`, `--spans`, `--max-angle`, `--max-len`).
 
+use super::mesh::{MeshWorkload, ViewArgs};
 use super::{GridWorkload, RandomWorkload, Workload, WorkloadKind};
 use anyhow::bail;
 use rtl_model::config::MAX_LEN_LIMIT;
@@ -11,8 +12,10 @@ pub const DEFAULT_MAX_LEN: u32 = 256;
 #[derive(clap::Args, Debug, Clone)]
 pub struct WorkloadArgs {
     /// Spans to run: random (angle uniform in [0, max-angle], random orientation, length uniform
-    /// in [2, max-len]) or grid (an angle x length lattice).
-    #[arg(long, value_enum, default_value = "random")]
+    /// in [2, max-len]), grid (an angle x length lattice), or mesh:SPEC (every front-facing span
+    /// of a rasterized mesh, rows split at max-len; SPEC: scene, sphere[:RINGS],
+    /// torus[:RINGS] or FILE.obj; seen as --width, --height, --view say).
+    #[arg(long, default_value = "random", value_name = "random|grid|mesh:SPEC")]
     pub workload: WorkloadKind,
     /// Seed of the workload (same seed, same spans).
     #[arg(long, default_value_t = 1)]
@@ -27,6 +30,8 @@ pub struct WorkloadArgs {
     /// Longest span in pixels (>= 2); the unit's pixel counter and guard bits are sized for it.
     #[arg(long, default_value_t = DEFAULT_MAX_LEN)]
     pub max_len: u32,
+    #[command(flatten)]
+    pub view: ViewArgs,
 }
 
 impl WorkloadArgs {
@@ -48,7 +53,7 @@ impl WorkloadArgs {
 
     pub fn build(&self) -> anyhow::Result<Box<dyn Workload>> {
         self.validate()?;
-        Ok(match self.workload {
+        Ok(match &self.workload {
             WorkloadKind::Random => Box::new(RandomWorkload {
                 seed: self.seed,
                 spans: self.spans,
@@ -61,6 +66,9 @@ impl WorkloadArgs {
                 max_angle_deg: self.max_angle,
                 max_len: self.max_len,
             }),
+            WorkloadKind::Mesh(spec) => {
+                Box::new(MeshWorkload::new(spec, &self.view, self.max_len)?)
+            }
         })
     }
 }

@@ -30,6 +30,16 @@ pub struct ViewArgs {
     pub view: String,
 }
 
+impl Default for ViewArgs {
+    fn default() -> Self {
+        ViewArgs {
+            width: DEFAULT_SIZE,
+            height: DEFAULT_SIZE,
+            view: "20,20".into(),
+        }
+    }
+}
+
 /// A mesh and how it is seen (`spans`, `render`).
 #[derive(clap::Args, Debug, Clone)]
 pub struct MeshArgs {
@@ -144,7 +154,7 @@ pub struct MeshWorkload {
 
 impl MeshWorkload {
     pub fn new(spec: &str, view: &ViewArgs, max_len: u32) -> anyhow::Result<MeshWorkload> {
-        let scene = Scene::load(spec, "--workload mesh:", view)?;
+        let scene = Scene::load(spec, "--workload", view)?;
         let raster = scene.rasterize(max_len);
         if raster.spans.is_empty() {
             bail!(

@@ -33,11 +33,29 @@ pub trait Workload: Sync {
     fn spans(&self) -> Vec<SpanF64>;
 }
 
-/// Which synthetic workload (`--workload`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+/// Which workload (`--workload`): `random`, `grid`, or `mesh:SPEC` (spans from rasterizing a
+/// mesh: `mesh:scene`, `mesh:sphere:RINGS`, `mesh:torus:RINGS`, `mesh:FILE.obj`).
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub enum WorkloadKind {
     Random,
     Grid,
+    Mesh(String),
+}
+
+impl std::str::FromStr for WorkloadKind {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "random" => Ok(WorkloadKind::Random),
+            "grid" => Ok(WorkloadKind::Grid),
+            _ => match s.strip_prefix("mesh:") {
+                Some(spec) if !spec.is_empty() => Ok(WorkloadKind::Mesh(spec.to_string())),
+                _ => Err(format!(
+                    "`{s}`: expected random, grid or mesh:SPEC (mesh:scene, mesh:sphere[:RINGS], mesh:torus[:RINGS], mesh:FILE.obj)"
+                )),
+            },
+        }
+    }
 }
 
 /// A uniformly random unit vector (z uniform in [-1, 1], azimuth uniform).
