@@ -71,14 +71,14 @@ fn render(c: &mut Criterion) {
     });
     g.finish();
     let px: u64 = raster.spans.iter().map(|s| s.len as u64).sum();
-    eprintln!(
+    spanshade::output::stdout::note(&format!(
         "render bench: {} triangles, {} spans, {} span pixels, {}x{}",
         mesh.triangles.len(),
         raster.spans.len(),
         px,
         SIDE,
         SIDE
-    );
+    ));
 }
 
 criterion_group!(benches, render);

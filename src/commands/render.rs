@@ -1,8 +1,9 @@
 //! `spanshade render`: the mesh shaded from the datapath's normals and from slerp's, the error
 //! heatmap, a montage of design points; the error statistics in 8-bit levels.
 
-use crate::atomic_file::{check_writable, write_atomic};
 use crate::design::{parse_vec3, DesignArgs};
+use crate::output::file::{check_writable, write_file};
+use crate::output::stdout::note_raw;
 use crate::output::{render, OutputFormat};
 use crate::render::canvas::png_bytes;
 use crate::render::shade::{default_lights, DEFAULT_SPECULAR_EXP};
@@ -123,7 +124,7 @@ fn check_png(path: &Path, flag: &str) -> anyhow::Result<()> {
     if !ok {
         bail!("{flag} {}: the file must end in .png", path.display());
     }
-    check_writable(path, flag)
+    Ok(check_writable(path, flag)?)
 }
 
 fn row(point: String, f: &Frame) -> RenderRow {
@@ -194,24 +195,21 @@ pub fn run(a: RenderArgs) -> anyhow::Result<()> {
     }
     let (_, main) = &frames[0];
     if let Some(p) = &a.out {
-        write_atomic(
+        write_file(
             p,
-            &png_bytes(main.width, main.height, &main.fixed)?,
             "--out",
+            &png_bytes(main.width, main.height, &main.fixed)?,
         )?;
     }
     if let Some(p) = &a.reference {
-        write_atomic(
-            p,
-            &png_bytes(main.width, main.height, &main.reference)?,
-            "--reference",
-        )?;
+        let bytes = png_bytes(main.width, main.height, &main.reference)?;
+        write_file(p, "--reference", &bytes)?;
     }
     if let Some(p) = &a.diff {
-        write_atomic(p, &heatmap::heatmap(main).png()?, "--diff")?;
+        write_file(p, "--diff", &heatmap::heatmap(main).png()?)?;
     }
     if let Some(p) = &a.montage {
-        write_atomic(p, &montage::montage(&frames).png()?, "--montage")?;
+        write_file(p, "--montage", &montage::montage(&frames).png()?)?;
     }
     let rows: Vec<RenderRow> = frames.iter().map(|(l, f)| row(l.clone(), f)).collect();
     let summary = format!(
@@ -225,7 +223,7 @@ pub fn run(a: RenderArgs) -> anyhow::Result<()> {
             super::print_bytes(&out)
         }
         OutputFormat::Csv => {
-            eprint!("{summary}");
+            note_raw(&summary);
             super::print_bytes(&render(OutputFormat::Csv, &rows)?)
         }
         OutputFormat::Json => super::print_bytes(&render(OutputFormat::Json, &rows)?),

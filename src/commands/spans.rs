@@ -1,6 +1,7 @@
 //! `spanshade spans`: the spans a mesh gives the unit — count, length and angle histograms.
 
 use crate::mesh::histogram;
+use crate::output::stdout::note_raw;
 use crate::output::{render, OutputFormat};
 use crate::workload::args::DEFAULT_MAX_LEN;
 use crate::workload::mesh::{MeshArgs, Scene};
@@ -55,7 +56,7 @@ pub fn run(a: SpansArgs) -> anyhow::Result<()> {
             super::print_bytes(&out)
         }
         OutputFormat::Csv => {
-            eprint!("{summary}");
+            note_raw(&summary);
             let all: Vec<_> = lengths.into_iter().chain(angles).collect();
             super::print_bytes(&render(OutputFormat::Csv, &all)?)
         }

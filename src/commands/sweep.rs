@@ -1,9 +1,11 @@
 //! `spanshade sweep`: word-width exploration against slerp.
 
-use crate::atomic_file::{check_writable, write_atomic};
 use crate::design::load_config;
+use crate::output::file::{check_writable, Incremental};
+use crate::output::stdout::{note, note_raw};
 use crate::output::{render, OutputFormat};
 use crate::progress::Progress;
+use crate::sweep::answer::answer;
 use crate::sweep::axes::{parse_int_list, parse_name_list, Axes, Vary};
 use crate::sweep::row::{rows, PointResult, SweepRow, TableRow, Target};
 use crate::sweep::{plot, run_sweep};
@@ -69,7 +71,9 @@ pub struct SweepArgs {
     /// Output: a table, CSV (one row per design point) or JSON (the same fields).
     #[arg(long, value_enum, default_value_t)]
     pub format: OutputFormat,
-    /// Write the output to FILE (atomically, and re-written as results come in) instead of stdout.
+    /// Write the output to FILE instead of stdout. While the sweep runs, the results so far are
+    /// re-written to FILE.partial; FILE itself appears (atomically, replacing any old one) only
+    /// when the sweep has finished. A device or FIFO is written once, at the end.
     #[arg(long, value_name = "FILE")]
     pub output: Option<PathBuf>,
     /// Draw max error against cost to FILE.svg or FILE.png.
@@ -197,52 +201,6 @@ pub fn render_rows(
     }
 }
 
-/// The answer to the sweep's question, in words.
-pub fn answer(rows: &[SweepRow], target: Option<Target>, workload: &str) -> String {
-    let mut s = format!("\nworkload: {workload}\n");
-    let floor = rows
-        .iter()
-        .map(|r| r.floor_max_err_vec)
-        .fold(f64::INFINITY, f64::min);
-    if floor.is_finite() {
-        s += &format!(
-            "error floor (float algorithm, nothing quantized): max err_vec {} ({} 8-bit levels) at best\n",
-            crate::output::human_f64(floor),
-            crate::output::human_f64(255.0 * floor)
-        );
-    }
-    let front: Vec<&str> = rows
-        .iter()
-        .filter(|r| r.pareto == "yes")
-        .map(|r| r.config.as_str())
-        .collect();
-    s += &format!("Pareto front (cost vs max err_vec): {}\n", front.join(" "));
-    if let Some(t) = target {
-        let pts: Vec<(u64, f64)> = rows.iter().map(|r| (r.cost_bits, r.max_err_vec)).collect();
-        let meets: Vec<bool> = rows.iter().map(|r| r.meets_target == "yes").collect();
-        match crate::sweep::pareto::cheapest(&pts, &meets) {
-            Some(i) => {
-                let r = &rows[i];
-                s += &format!(
-                    "cheapest meeting the target ({}): {} ({}), {} bits, max err_vec {} = {} levels, max angle {} deg; N {}, W {}, D {}\n",
-                    t.describe(),
-                    r.config,
-                    r.label,
-                    r.cost_bits,
-                    crate::output::human_f64(r.max_err_vec),
-                    crate::output::human_f64(r.max_err_lsb8),
-                    crate::output::human_f64(r.max_err_ang_deg),
-                    r.fmt_n,
-                    r.fmt_w,
-                    r.fmt_d
-                );
-            }
-            None => s += &format!("no design point meets the target ({})\n", t.describe()),
-        }
-    }
-    s
-}
-
 pub fn run(a: SweepArgs) -> anyhow::Result<()> {
     let plan = a.plan()?;
     let pool = {
@@ -259,24 +217,31 @@ fn execute(a: &SweepArgs, plan: &SweepPlan) -> anyhow::Result<()> {
     let workload = a.workload.build()?;
     let prepared = Prepared::new(workload.as_ref());
     if plan.is_default && !a.quiet {
-        eprintln!(
+        note(&format!(
             "spanshade sweep: the embedded default (--frac {DEFAULT_FRAC} --h {DEFAULT_H} --target-lsb8 {DEFAULT_TARGET_LSB8}); {} design points",
             plan.points.len()
-        );
+        ));
     }
     let progress = Progress::new(plan.points.len() as u64, "sweep", a.quiet);
+    let output = a
+        .output
+        .as_deref()
+        .map(|p| Incremental::new(p, "--output"))
+        .transpose()?;
     let last_write = Mutex::new(Instant::now());
     let write_error: Mutex<Option<anyhow::Error>> = Mutex::new(None);
     let on_result = |so_far: &[PointResult]| {
         progress.set(so_far.len() as u64);
-        let Some(path) = &a.output else { return };
+        let Some(out) = output.as_ref().filter(|o| o.partial().is_some()) else {
+            return;
+        };
         let mut last = last_write.lock().expect("lock");
         if last.elapsed() < Duration::from_millis(250) {
             return;
         }
         *last = Instant::now();
         let r = rows(so_far, plan.target);
-        let text = render_rows(a.format, &r, "").and_then(|b| write_atomic(path, &b, "--output"));
+        let text = render_rows(a.format, &r, "").and_then(|b| Ok(out.update(&b)?));
         if let Err(e) = text {
             *write_error.lock().expect("lock") = Some(e);
         }
@@ -289,17 +254,17 @@ fn execute(a: &SweepArgs, plan: &SweepPlan) -> anyhow::Result<()> {
     let rows = rows(&results, plan.target);
     let ans = answer(&rows, plan.target, &prepared.description);
     let bytes = render_rows(a.format, &rows, &ans)?;
-    match &a.output {
-        Some(p) => {
-            write_atomic(p, &bytes, "--output")?;
+    match output {
+        Some(out) => {
+            out.finish(&bytes)?;
             if !a.quiet {
-                eprint!("{ans}");
+                note_raw(&ans);
             }
         }
         None => super::print_bytes(&bytes)?,
     }
     if a.format != OutputFormat::Table && a.output.is_none() && !a.quiet {
-        eprint!("{ans}");
+        note_raw(&ans);
     }
     if let Some(p) = &a.plot {
         let t = plan.target.and_then(|t| match t {

@@ -1,9 +1,9 @@
 //! Writing a golden set.
 
-use super::files::{FileEntry, Manifest, Signal, MANIFEST, SIGNALS, VERSION};
+use super::files::{FileEntry, Manifest, MANIFEST, SIGNALS, VERSION};
 use super::spans::golden_spans;
-use crate::atomic_file::write_atomic;
-use anyhow::{anyhow, Context};
+use crate::output::file::{create_dir_all, write_file};
+use anyhow::anyhow;
 use rtl_model::Datapath;
 use sha2::{Digest, Sha256};
 use std::path::Path;
@@ -34,11 +34,21 @@ pub fn sha256_hex(bytes: &[u8]) -> String {
 
 /// Run the model over the set's spans and write every file and the manifest into `dir`.
 pub fn write_set(dir: &Path, dp: &Datapath, p: &GoldenParams) -> anyhow::Result<Manifest> {
+    write_set_as(dir, "--out", dp, p)
+}
+
+/// [`write_set`], with `flag` (`--out` or `--update`) naming the folder in errors.
+pub fn write_set_as(
+    dir: &Path,
+    flag: &str,
+    dp: &Datapath,
+    p: &GoldenParams,
+) -> anyhow::Result<Manifest> {
     let cfg = dp.config();
     let spans = golden_spans(p.seed, p.spans, p.max_angle, p.max_len, cfg.max_len);
     let inputs = spans
         .iter()
-        .map(|s| dp.span_from_f64(s.nl, s.np, s.len as u64))
+        .map(|s| dp.span_from_f64(s.nl, s.np, s.len.into()))
         .collect::<Result<Vec<_>, _>>()
         .map_err(|e| anyhow!("golden span: {e}"))?;
     let mut words: Vec<Vec<i128>> = vec![Vec::new(); SIGNALS.len()];
@@ -48,27 +58,20 @@ pub fn write_set(dir: &Path, dp: &Datapath, p: &GoldenParams) -> anyhow::Result<
         out.clear();
         dp.run_span(s, &mut out);
         for (k, (_, sig)) in SIGNALS.iter().enumerate() {
-            match sig {
-                Signal::Nl => words[k].extend(s.nl),
-                Signal::Np => words[k].extend(s.np),
-                Signal::Len => words[k].push(s.len as i128),
-                Signal::Setup(f) => words[k].extend(f.words(&setup)),
-                Signal::N => words[k].extend(out.iter().flatten()),
-            }
+            words[k].extend(sig.words(s, &setup, &out));
         }
     }
-    std::fs::create_dir_all(dir)
-        .with_context(|| format!("--out {}: cannot create", dir.display()))?;
+    create_dir_all(dir, flag)?;
     let mut files = Vec::new();
     for (k, (name, sig)) in SIGNALS.iter().enumerate() {
         let fmt = sig.format(cfg);
         let text = hex_lines(&words[k], fmt);
-        write_atomic(&dir.join(name), text.as_bytes(), "--out")?;
+        write_file(&dir.join(name), flag, text.as_bytes())?;
         files.push(FileEntry {
             name: name.to_string(),
             format: fmt.to_string(),
             digits: fmt.hex_digits(),
-            per: if *sig == Signal::N { "pixel" } else { "span" }.into(),
+            per: if sig.per_pixel() { "pixel" } else { "span" }.into(),
             words_each: sig.per(),
             words: words[k].len(),
             sha256: sha256_hex(text.as_bytes()),
@@ -91,6 +94,6 @@ pub fn write_set(dir: &Path, dp: &Datapath, p: &GoldenParams) -> anyhow::Result<
         p.command,
         toml::to_string(&manifest).map_err(|e| anyhow!("manifest: {e}"))?
     );
-    write_atomic(&dir.join(MANIFEST), text.as_bytes(), "--out")?;
+    write_file(&dir.join(MANIFEST), flag, text.as_bytes())?;
     Ok(manifest)
 }

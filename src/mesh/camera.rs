@@ -127,7 +127,7 @@ impl Camera {
     pub fn project(&self, p: V3) -> Option<ScreenVertex> {
         let c = self.to_camera_dir(sub(p, self.eye));
         let depth = -c[2];
-        if !(depth > self.near) {
+        if depth.is_nan() || depth <= self.near {
             return None;
         }
         let inv = 1.0 / depth;

@@ -135,7 +135,7 @@ pub fn rasterize(mesh: &Mesh, cam: &Camera, max_len: u32) -> Raster {
         }
         // Twice the signed area with y down: negative for a triangle counter-clockwise as seen.
         let area2 = (v[1].x - v[0].x) * (v[2].y - v[0].y) - (v[2].x - v[0].x) * (v[1].y - v[0].y);
-        if !(area2 < 0.0) {
+        if area2 >= 0.0 || area2.is_nan() {
             stats.back_facing += 1;
             continue;
         }
@@ -160,7 +160,7 @@ pub fn rasterize(mesh: &Mesh, cam: &Camera, max_len: u32) -> Raster {
             };
             let x_lo = (l.0 - 0.5).ceil().max(0.0);
             let x_hi = (r.0 - 0.5).ceil().min(w as f64);
-            if !(x_hi > x_lo) {
+            if x_hi <= x_lo {
                 continue;
             }
             let (x_lo, x_hi) = (x_lo as u32, x_hi as u32);

@@ -6,18 +6,13 @@ use anyhow::bail;
 use std::path::PathBuf;
 
 /// `scene` (the default), `sphere[:RINGS]`, `torus[:RINGS]`, or a path to a `.obj` file.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Default)]
 pub enum MeshSpec {
+    #[default]
     Scene,
     Sphere(u32),
     Torus(u32),
     File(PathBuf),
-}
-
-impl Default for MeshSpec {
-    fn default() -> Self {
-        MeshSpec::Scene
-    }
 }
 
 impl std::str::FromStr for MeshSpec {
