@@ -6,7 +6,9 @@ pub mod merge;
 pub mod optimize;
 pub mod paper;
 pub mod quantize;
+pub mod render;
 pub mod span;
+pub mod spans;
 pub mod sweep;
 pub mod trace;
 
