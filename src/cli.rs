@@ -24,13 +24,19 @@ pub enum Command {
     /// Run one span through the datapath and print every pixel beside slerp.
     Span(commands::span::SpanArgs),
     /// Word-width exploration: sweep register formats against slerp (no flags: the embedded default).
-    Sweep(commands::sweep::SweepArgs),
+    Sweep(Box<commands::sweep::SweepArgs>),
+    /// Combine the outputs of `sweep --shard K/N` into the one-machine output.
+    Merge(commands::merge::MergeArgs),
     /// The cheapest per-register word widths that meet an error target (greedy, validated).
     Optimize(commands::optimize::OptimizeArgs),
     /// Write a VCD trace of the cycle driver (and a GTKWave savefile beside it).
     Trace(commands::trace::TraceArgs),
     /// Golden vectors for RTL testbenches and bit-accuracy regression: write, --check, --update.
     Golden(commands::golden::GoldenArgs),
+    /// Render a mesh from the datapath's normals and from slerp's: PNGs, error heatmap, montage.
+    Render(commands::render::RenderArgs),
+    /// The spans a mesh gives the unit: count, length and angle histograms.
+    Spans(commands::spans::SpansArgs),
     /// Print a design point (the default, or the one the flags describe) as TOML.
     Config(commands::config::ConfigArgs),
     /// Print a shell completion script (bash, zsh, fish, elvish, powershell).
@@ -59,11 +65,14 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Paper(a) => commands::paper::run(a),
         Command::Span(a) => commands::span::run(a),
         Command::Config(a) => commands::config::run(a),
-        Command::Sweep(a) => commands::sweep::run(a),
+        Command::Sweep(a) => commands::sweep::run(*a),
+        Command::Merge(a) => commands::merge::run(a),
         Command::Optimize(a) => commands::optimize::run(a),
         Command::Trace(a) => commands::trace::run(a),
         Command::Golden(a) => commands::golden::run(a),
         Command::Completions(a) => commands::completions::run(a, Cli::command()),
         Command::Man(a) => commands::man::run(a, Cli::command()),
+        Command::Render(a) => commands::render::run(a),
+        Command::Spans(a) => commands::spans::run(a),
     }
 }

@@ -4,10 +4,13 @@ pub mod completions;
 pub mod config;
 pub mod golden;
 pub mod man;
+pub mod merge;
 pub mod optimize;
 pub mod paper;
 pub mod quantize;
+pub mod render;
 pub mod span;
+pub mod spans;
 pub mod sweep;
 pub mod trace;
 

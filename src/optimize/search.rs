@@ -12,9 +12,9 @@
 use super::goal::{meets, metric};
 use super::measure::measure;
 use super::space::{Fracs, Space, MIN_FRAC};
+use crate::sweep::evaluate::Prepared;
 use crate::sweep::evaluate::Stats;
 use crate::sweep::row::Target;
-use crate::workload::Prepared;
 use rayon::prelude::*;
 use rtl_model::config::{DatapathConfig, RegId};
 use std::collections::HashMap;

@@ -5,9 +5,9 @@
 use super::cost::{cost, CostModel};
 use super::goal::{limit, meets, metric};
 use super::measure::{measure, measure_floor};
+use crate::sweep::evaluate::Prepared;
 use crate::sweep::evaluate::Stats;
 use crate::sweep::row::Target;
-use crate::workload::Prepared;
 use rayon::prelude::*;
 use rtl_model::config::{DatapathConfig, Formats};
 

@@ -24,16 +24,20 @@ impl Workload for RandomWorkload {
         self.max_len
     }
     fn spans(&self) -> Vec<SpanF64> {
-        // The pinned generator: the same spans on every platform, every run and every release
-        // of the crates.
+        self.stream().collect()
+    }
+    fn stream(&self) -> Box<dyn Iterator<Item = SpanF64> + Send + '_> {
+        // The pinned generator (prng.rs): the same spans on every platform, every run and every
+        // release of the crates, drawn one after another (a stream of any length needs no memory).
         let mut rng = Prng::seed_from_u64(self.seed);
-        (0..self.spans)
-            .map(|_| {
-                let psi = rng.f64_inclusive(0.0, self.max_angle_deg);
-                let len = rng.u32_inclusive(2, self.max_len);
-                let (nl, np) = random_pair(&mut rng, psi);
-                SpanF64 { nl, np, len }
-            })
-            .collect()
+        Box::new((0..self.spans).map(move |_| {
+            let psi = rng.f64_inclusive(0.0, self.max_angle_deg);
+            let len = rng.u32_inclusive(2, self.max_len);
+            let (nl, np) = random_pair(&mut rng, psi);
+            SpanF64 { nl, np, len }
+        }))
+    }
+    fn span_count(&self) -> Option<u64> {
+        Some(self.spans as u64)
     }
 }
