@@ -126,12 +126,18 @@ pub fn savefile(dp: &Datapath, vcd_name: &str, gtkw_name: &str, cycles: u64) -> 
         |sig: &RegSignal| format!("spanshade.{}.{}{}", sig.scope, sig.name, gtkwave_range(sig));
     // Short titles: GTKWave right-aligns names to the longest title, and a long one would push
     // the values at the marker out of the names column.
-    s.group("N and slerp (analog)", |s| {
-        for (c, sig) in signals
-            .iter()
-            .filter(|x| x.group == TraceGroup::Output)
-            .enumerate()
-        {
+    let output: Vec<&RegSignal> = signals
+        .iter()
+        .filter(|x| x.group == TraceGroup::Output)
+        .collect();
+    let mut out_regs: Vec<RegId> = output.iter().map(|m| m.reg).collect();
+    out_regs.dedup();
+    let mut title = TraceGroup::Output.title().to_string();
+    for reg in out_regs {
+        title = format!("{title} {reg}");
+    }
+    s.group(&format!("{title} vs slerp"), |s| {
+        for (c, sig) in output.iter().enumerate() {
             s.fixed(
                 &vector(sig),
                 sig.format.is_signed(),
