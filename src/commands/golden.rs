@@ -4,12 +4,19 @@ use crate::design::DesignArgs;
 use crate::error::CheckFailed;
 use crate::golden::{check, write_set_as, GoldenParams};
 use crate::output::stdout::note;
+use crate::workload::args::WorkloadArgs;
+use crate::workload::WorkloadKind;
 use anyhow::{anyhow, bail};
 use rtl_model::Datapath;
 use std::path::PathBuf;
 
 #[derive(clap::Args, Debug)]
 #[command(group(clap::ArgGroup::new("mode").required(true).args(["out", "check", "update"])))]
+// The shared workload flags, with a golden set's defaults.
+#[command(mut_arg("workload", |a| a.hide(true)))]
+#[command(mut_arg("spans", |a| a.default_value("200")))]
+#[command(mut_arg("max_angle", |a| a.default_value("90")))]
+#[command(mut_arg("max_len", |a| a.default_value("64")))]
 pub struct GoldenArgs {
     /// Write a new set into DIR (created if needed).
     #[arg(long, value_name = "DIR")]
@@ -23,18 +30,10 @@ pub struct GoldenArgs {
     pub update: Option<PathBuf>,
     #[command(flatten)]
     pub design: DesignArgs,
-    /// Seed of the random spans.
-    #[arg(long, default_value_t = 1)]
-    pub seed: u64,
-    /// Spans in the set (the edge cases, then random ones).
-    #[arg(long, default_value_t = 200)]
-    pub spans: usize,
-    /// Largest angle of the random spans, degrees.
-    #[arg(long, default_value_t = 90.0)]
-    pub max_angle: f64,
-    /// Longest random span (one edge case uses the unit's maximum length).
-    #[arg(long, default_value_t = 64)]
-    pub max_len: u32,
+    /// The random spans after the edge cases (--workload does not apply: a set's spans are
+    /// its own, see tests/golden/README.md).
+    #[command(flatten)]
+    pub workload: WorkloadArgs,
 }
 
 pub fn run(a: GoldenArgs) -> anyhow::Result<()> {
@@ -57,6 +56,9 @@ pub fn run(a: GoldenArgs) -> anyhow::Result<()> {
                 msg += &format!("\n  {m}");
             }
         }
+        for f in &r.manifest_mismatches {
+            msg += &format!("\n  manifest: {f}");
+        }
         if !r.sha_mismatches.is_empty() {
             msg += &format!(
                 "\n  SHA-256 differs from the manifest for: {}",
@@ -78,20 +80,18 @@ pub fn run(a: GoldenArgs) -> anyhow::Result<()> {
         (dir.clone(), dp, p, "--update")
     } else {
         let dir = a.out.clone().expect("clap requires one mode");
-        if !(a.max_angle >= 0.0 && a.max_angle <= 180.0) {
-            bail!("--max-angle {}: must be 0 to 180 degrees", a.max_angle);
-        }
-        if a.max_len == 0 || a.spans == 0 {
-            bail!("--max-len and --spans must be at least 1");
+        if a.workload.workload != WorkloadKind::Random {
+            bail!("--workload: a golden set has its own spans (the edge cases, then random ones)");
         }
         let cfg = a.design.resolve()?;
+        a.workload.validate_for_unit(cfg.max_len)?;
         let dp = Datapath::new(cfg).map_err(|e| anyhow!("design point: {e}"))?;
         let args: Vec<String> = std::env::args().skip(1).collect();
         let p = GoldenParams {
-            seed: a.seed,
-            spans: a.spans,
-            max_angle: a.max_angle,
-            max_len: a.max_len,
+            seed: a.workload.seed,
+            spans: a.workload.spans,
+            max_angle: a.workload.max_angle,
+            max_len: a.workload.max_len,
             command: format!("spanshade {}", args.join(" ")),
         };
         (dir, dp, p, "--out")

@@ -17,7 +17,7 @@ pub struct SpanArgs {
     #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true)]
     pub np: String,
     /// Span length in pixels, ends included (1 ..= the unit's max length).
-    #[arg(long)]
+    #[arg(long, value_parser = crate::workload::args::parse_len)]
     pub len: u32,
     #[command(flatten)]
     pub design: DesignArgs,

@@ -6,7 +6,7 @@ use crate::output::stdout::{note, note_raw};
 use crate::output::{render, OutputFormat};
 use crate::progress::Progress;
 use crate::sweep::answer::answer;
-use crate::sweep::axes::{parse_int_list, parse_name_list, Axes, Vary};
+use crate::sweep::axes::{first_repeat, parse_int_list, parse_name_list, Axes, Vary};
 use crate::sweep::row::{rows, PointResult, SweepRow, TableRow, Target};
 use crate::sweep::{plot, run_sweep};
 use crate::workload::args::WorkloadArgs;
@@ -137,6 +137,14 @@ impl SweepArgs {
             .iter()
             .map(|v| Vary::parse(v))
             .collect::<anyhow::Result<_>>()?;
+        let keys: Vec<(String, &str)> = axes
+            .vary
+            .iter()
+            .map(|v| (v.reg.name().to_string(), v.field.name()))
+            .collect();
+        if let Some((reg, field)) = first_repeat(&keys) {
+            bail!("--vary {reg}.{field} is given twice: give one range per register field");
+        }
         if let Some(h) = &h {
             axes.h = parse_name_list::<HMethod>("--h", h)?;
         }

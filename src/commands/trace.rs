@@ -4,13 +4,16 @@
 use crate::design::DesignArgs;
 use crate::output::stdout::note;
 use crate::trace::write_trace;
-use crate::workload::args::WorkloadArgs;
-use crate::workload::{one_span, SpanF64, WorkloadKind};
+use crate::workload::args::{parse_len, WorkloadArgs};
+use crate::workload::{one_span, SpanF64};
 use anyhow::{anyhow, bail};
 use rtl_model::Datapath;
 use std::path::PathBuf;
 
 #[derive(clap::Args, Debug)]
+// The shared workload flags, with a trace's smaller defaults (a trace is for reading).
+#[command(mut_arg("spans", |a| a.default_value("8")))]
+#[command(mut_arg("max_len", |a| a.default_value("16")))]
 pub struct TraceArgs {
     /// The VCD file to write; NAME.gtkw is written beside it.
     #[arg(long, value_name = "FILE.vcd")]
@@ -23,23 +26,12 @@ pub struct TraceArgs {
     /// One span: right end normal X,Y,Z.
     #[arg(long, value_name = "X,Y,Z", allow_hyphen_values = true, requires_all = ["nl", "len"])]
     pub np: Option<String>,
-    /// One span: its length.
-    #[arg(long, requires_all = ["nl", "np"])]
+    /// One span: its length in pixels, 1 to the unit's max length.
+    #[arg(long, requires_all = ["nl", "np"], value_parser = parse_len)]
     pub len: Option<u32>,
     /// Without --nl/--np/--len: a seeded workload streamed back to back.
-    #[arg(long, value_enum, default_value = "random")]
-    pub workload: WorkloadKind,
-    #[arg(long, default_value_t = 1)]
-    pub seed: u64,
-    /// Number of spans of the workload.
-    #[arg(long, default_value_t = 8)]
-    pub spans: usize,
-    /// Largest span angle of the workload, degrees.
-    #[arg(long, default_value_t = 30.0, allow_negative_numbers = true)]
-    pub max_angle: f64,
-    /// Longest span of the workload.
-    #[arg(long, default_value_t = 16)]
-    pub max_len: u32,
+    #[command(flatten)]
+    pub workload: WorkloadArgs,
     /// Stop after this many clock edges.
     #[arg(long, default_value_t = 100_000)]
     pub max_cycles: u64,
@@ -62,14 +54,8 @@ pub fn run(a: TraceArgs) -> anyhow::Result<()> {
             vec![s.span]
         }
         _ => {
-            let w = WorkloadArgs {
-                workload: a.workload,
-                seed: a.seed,
-                spans: a.spans,
-                max_angle: a.max_angle,
-                max_len: a.max_len,
-            };
-            w.build()?.spans()
+            a.workload.validate_for_unit(cfg.max_len)?;
+            a.workload.build()?.spans()
         }
     };
     let dp = Datapath::new(cfg).map_err(|e| anyhow!("design point: {e}"))?;

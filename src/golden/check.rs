@@ -2,7 +2,9 @@
 //! output word, bit for bit.
 
 use super::files::{Manifest, Signal, MANIFEST, SIGNALS, VERSION};
+use super::spans::golden_spans;
 use super::write::sha256_hex;
+use crate::workload::args::WorkloadArgs;
 use anyhow::{anyhow, bail, Context};
 use rtl_model::fixed_point::Format;
 use rtl_model::Datapath;
@@ -46,11 +48,16 @@ pub struct CheckReport {
     pub mismatches: usize,
     /// Files whose SHA-256 differs from the manifest's.
     pub sha_mismatches: Vec<String>,
+    /// Manifest fields that differ from what the model recomputes (`setup_latency 7, the
+    /// model says 6`; the workload fields against the inputs they generate).
+    pub manifest_mismatches: Vec<String>,
 }
 
 impl CheckReport {
     pub fn passed(&self) -> bool {
-        self.mismatches == 0 && self.sha_mismatches.is_empty()
+        self.mismatches == 0
+            && self.sha_mismatches.is_empty()
+            && self.manifest_mismatches.is_empty()
     }
 }
 
@@ -72,6 +79,15 @@ pub fn read_manifest(dir: &Path) -> anyhow::Result<Manifest> {
     m.design
         .validate()
         .map_err(|e| anyhow!("{}: design point: {e}", path.display()))?;
+    let workload = WorkloadArgs {
+        spans: m.spans,
+        max_angle: m.max_angle,
+        max_len: m.max_len,
+        ..WorkloadArgs::default()
+    };
+    workload
+        .validate_for_unit(m.design.max_len)
+        .map_err(|e| anyhow!("{}: {e}", path.display()))?;
     Ok(m)
 }
 
@@ -86,7 +102,15 @@ fn read_words(
     let text = std::fs::read_to_string(&path)
         .with_context(|| format!("{}: cannot read", path.display()))?;
     let digits = fmt.hex_digits();
-    let mut words = Vec::with_capacity(want);
+    // Counted before anything is allocated for them: the manifest's counts are only claims.
+    let lines = text.lines().count();
+    if lines != want {
+        bail!(
+            "{}: {lines} words, the manifest says {want} (truncated or extended?)",
+            path.display()
+        );
+    }
+    let mut words = Vec::with_capacity(lines);
     for (i, line) in text.lines().enumerate() {
         let ok = line.len() == digits && line.bytes().all(|b| b.is_ascii_hexdigit());
         let bits = if ok {
@@ -128,11 +152,41 @@ pub fn check(dir: &Path) -> anyhow::Result<CheckReport> {
             .iter()
             .find(|f| f.name == *name)
             .ok_or_else(|| anyhow!("{}: the manifest lists no {name}", dir.display()))?;
-        let want = if sig.per_pixel() {
-            3 * m.pixels
-        } else {
-            sig.per() * m.spans
-        };
+        let count = if sig.per_pixel() { m.pixels } else { m.spans };
+        let want = sig.per().checked_mul(count).ok_or_else(|| {
+            anyhow!(
+                "{}: {name}: {count} {} of {} words each is more words than can be counted",
+                dir.display(),
+                if sig.per_pixel() { "pixels" } else { "spans" },
+                sig.per()
+            )
+        })?;
+        let fmt = sig.format(cfg);
+        for (field, says, is) in [
+            ("format", entry.format.clone(), fmt.to_string()),
+            (
+                "digits",
+                entry.digits.to_string(),
+                fmt.hex_digits().to_string(),
+            ),
+            (
+                "per",
+                entry.per.clone(),
+                if sig.per_pixel() { "pixel" } else { "span" }.to_string(),
+            ),
+            (
+                "words_each",
+                entry.words_each.to_string(),
+                sig.per().to_string(),
+            ),
+        ] {
+            if says != is {
+                bail!(
+                    "{}: {name}: the manifest says {field} = {says}, the design point gives {is}",
+                    dir.display()
+                );
+            }
+        }
         if entry.words != want {
             bail!(
                 "{}: {name}: the manifest says {} words, its counts {want}",
@@ -140,7 +194,7 @@ pub fn check(dir: &Path) -> anyhow::Result<CheckReport> {
                 entry.words
             );
         }
-        let (words, text) = read_words(dir, name, sig.format(cfg), want)?;
+        let (words, text) = read_words(dir, name, fmt, want)?;
         if sha256_hex(text.as_bytes()) != entry.sha256 {
             report.sha_mismatches.push(name.to_string());
         }
@@ -151,6 +205,30 @@ pub fn check(dir: &Path) -> anyhow::Result<CheckReport> {
     let nl = find(|s| matches!(s, Signal::Input { end: 0, .. }));
     let np = find(|s| matches!(s, Signal::Input { end: 1, .. }));
     let len = find(|s| *s == Signal::Len);
+    if m.setup_latency != dp.setup_latency() {
+        report.manifest_mismatches.push(format!(
+            "setup_latency = {}, the model's is {}",
+            m.setup_latency,
+            dp.setup_latency()
+        ));
+    }
+    // The inputs are the spans that the manifest's workload (seed, spans, max_angle, max_len)
+    // generates: regenerate them and compare, so those fields are checked too.
+    let regenerated = golden_spans(m.seed, m.spans, m.max_angle, m.max_len, cfg.max_len);
+    let same_inputs = regenerated.len() == m.spans
+        && regenerated.iter().enumerate().all(|(k, s)| {
+            dp.span_from_f64(s.nl, s.np, s.len as u64).is_ok_and(|i| {
+                i.nl[..] == nl[3 * k..3 * k + 3]
+                    && i.np[..] == np[3 * k..3 * k + 3]
+                    && i.len as i128 == len[k]
+            })
+        });
+    if !same_inputs {
+        report.manifest_mismatches.push(format!(
+            "the inputs are not the spans of seed = {}, spans = {}, max_angle = {}, max_len = {}",
+            m.seed, m.spans, m.max_angle, m.max_len
+        ));
+    }
     let mut pixel_base = 0usize;
     let mut out = Vec::new();
     let axes = ["x", "y", "z"];

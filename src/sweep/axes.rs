@@ -18,12 +18,14 @@ where
         if a > b {
             bail!("{flag} `{text}`: the range is reversed ({a} > {b})");
         }
+        too_many(flag, text, (b as i128 - a as i128 + 1) as u128)?;
         (a..=b).collect()
     } else if let Some((a, b)) = text.split_once("..") {
         let (a, b) = (num(a)?, num(b)?);
         if a >= b {
             bail!("{flag} `{text}`: the range is empty");
         }
+        too_many(flag, text, (b as i128 - a as i128) as u128)?;
         (a..b).collect()
     } else {
         text.split(',').map(num).collect::<anyhow::Result<_>>()?
@@ -31,8 +33,9 @@ where
     if values.is_empty() {
         bail!("{flag} `{text}`: the range is empty");
     }
-    if values.len() > 4096 {
-        bail!("{flag} `{text}`: more than 4096 values");
+    too_many(flag, text, values.len() as u128)?;
+    if let Some(d) = first_repeat(&values) {
+        bail!("{flag} `{text}`: {d} is listed twice");
     }
     values
         .into_iter()
@@ -40,17 +43,38 @@ where
         .collect()
 }
 
+/// An axis has at most 4096 values (checked before a range is expanded).
+fn too_many(flag: &str, text: &str, n: u128) -> anyhow::Result<()> {
+    if n > 4096 {
+        bail!("{flag} `{text}`: more than 4096 values");
+    }
+    Ok(())
+}
+
+/// The first value that occurs twice (a design point would run twice, or be overridden).
+pub fn first_repeat<T: PartialEq + Clone>(items: &[T]) -> Option<T> {
+    items
+        .iter()
+        .enumerate()
+        .find(|(i, x)| items[..*i].contains(x))
+        .map(|(_, x)| x.clone())
+}
+
 /// A comma list of named values (`--h exact,cheb2`).
-pub fn parse_name_list<T: FromStr>(flag: &str, text: &str) -> anyhow::Result<Vec<T>>
+pub fn parse_name_list<T: FromStr + PartialEq>(flag: &str, text: &str) -> anyhow::Result<Vec<T>>
 where
     T::Err: std::fmt::Display,
 {
-    let items: Vec<T> = split_list(text)
+    let names = split_list(text);
+    let items: Vec<T> = names
         .iter()
         .map(|s| s.parse::<T>().map_err(|e| anyhow!("{flag}: {e}")))
         .collect::<anyhow::Result<_>>()?;
     if items.is_empty() {
         bail!("{flag} `{text}`: empty list");
+    }
+    if let Some(i) = (0..items.len()).find(|&i| items[..i].contains(&items[i])) {
+        bail!("{flag} `{text}`: `{}` is listed twice", names[i]);
     }
     Ok(items)
 }
@@ -76,6 +100,15 @@ fn split_list(text: &str) -> Vec<String> {
 pub enum Field {
     Width,
     Frac,
+}
+
+impl Field {
+    pub fn name(self) -> &'static str {
+        match self {
+            Field::Width => "width",
+            Field::Frac => "frac",
+        }
+    }
 }
 
 /// `--vary REG.width=A..=B` or `REG.frac=A..=B`.

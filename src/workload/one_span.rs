@@ -19,16 +19,21 @@ pub fn one_span(nl: &str, np: &str, len: u32, h: &HMethod) -> anyhow::Result<One
     let mut ends = [[0.0; 3]; 2];
     for (k, (flag, text)) in [("--nl", nl), ("--np", np)].into_iter().enumerate() {
         let v = parse_vec3(flag, text)?;
-        let n = norm(v);
-        if n == 0.0 {
+        // Scaled by its largest component first, so that squaring neither overflows (1e300)
+        // nor underflows (1e-300): any finite, nonzero vector has a direction.
+        let big = v.iter().fold(0.0f64, |m, c| m.max(c.abs()));
+        if big == 0.0 {
             bail!("{flag} `{text}`: a zero vector has no direction");
         }
-        if (n - 1.0).abs() > 1e-12 {
+        let u = v.map(|c| c / big);
+        let n = norm(u);
+        let len = big * n; // may be inf for the note; the direction is exact either way
+        if (len - 1.0).abs() > 1e-12 {
             notes.push(format!(
-                "note: {flag} was not unit length (|v| = {n}); normalised"
+                "note: {flag} was not unit length (|v| = {len:e}); normalised"
             ));
         }
-        ends[k] = scale(v, 1.0 / n);
+        ends[k] = scale(u, 1.0 / n);
     }
     let r = dot(ends[0], ends[1]);
     if r <= -1.0 + 1e-12 && *h == HMethod::Exact {

@@ -61,7 +61,10 @@ pub fn check(cfg: &DatapathConfig) -> Result<(), ConfigError> {
         of(f[RegId::Dt]),
     );
     let prod = fits("r = Nl·Np", mul(inp, inp))?;
-    fits("r = Nl·Np", add(add(prod, prod), prod))?;
+    // The dot product accumulates from an exact 0·2^0 (`Exact::new(0, 0)`): a product with a
+    // negative fraction count is shifted up to 2^0 before it is added.
+    let zero = Bits { mag: 0, frac: 0 };
+    fits("r = Nl·Np", add(add(add(zero, prod), prod), prod))?;
     if cfg.h.coefficients().is_some() {
         fits("h = c·r + c (first Horner step)", add(mul(coef, r), coef))?;
         fits("h = h·r + c", add(mul(h, r), coef))?;
