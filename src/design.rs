@@ -49,6 +49,10 @@ impl DesignArgs {
         };
         if let Some(l) = self.unit_max_len {
             cfg.max_len = l;
+            // a longer unit needs a finer step (an explicit --fmt dt= below still wins)
+            cfg.formats
+                .fit_dt(l)
+                .map_err(|e| anyhow!("--unit-max-len {l}: {e}"))?;
         }
         if let Some(f) = self.frac {
             cfg.formats = Formats::from_frac(f, self.guard_w, self.guard_d, cfg.max_len)

@@ -85,6 +85,11 @@ fn a_register_matters_exactly_where_its_row_says_it_is_used() {
         for r in &REGISTERS {
             let mut cfg = base.clone();
             cfg.formats.set(r.id, "s3f1".parse().unwrap());
+            if r.id == RegId::Dt {
+                // a step too coarse for the unit's longest span is refused outright (config::dt)
+                assert!(Datapath::new(cfg).is_err(), "a tiny dt is refused");
+                continue;
+            }
             let got = outputs(&cfg);
             if r.uses.by(&h, iter) {
                 assert_ne!(got, want, "{} is used by {h} {iter}", r.name);

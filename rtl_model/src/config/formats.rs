@@ -83,7 +83,27 @@ impl Formats {
                 }
             })?;
         }
-        Ok(Formats(formats))
+        let mut formats = Formats(formats);
+        // dt holds 1/(max_len - 1) to within half of itself, whatever F (see config::dt).
+        formats.fit_dt(max_len)?;
+        Ok(formats)
+    }
+
+    /// Give `dt` at least the fraction bits that hold `1/(max_len - 1)` to within half of
+    /// itself under any rounding (keeping its integer bits); a `dt` with enough is unchanged.
+    pub fn fit_dt(&mut self, max_len: u32) -> Result<(), ConfigError> {
+        let dt = &mut self.0[RegId::Dt.index()];
+        let need = super::dt_frac_for_any_rounding(max_len) as i32;
+        if dt.frac() < need {
+            let int_bits = dt.width() as i32 - dt.frac();
+            *dt = Format::new(dt.is_signed(), (need + int_bits) as u32, need).map_err(|e| {
+                ConfigError::Format {
+                    reg: RegId::Dt.name().to_string(),
+                    source: e,
+                }
+            })?;
+        }
+        Ok(())
     }
 }
 

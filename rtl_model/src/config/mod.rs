@@ -2,6 +2,7 @@
 //! maximum span length. Loads from and saves to TOML. The registers themselves are declared
 //! once, in [`registers`].
 
+mod dt;
 mod formats;
 mod h_method;
 mod iter_method;
@@ -9,6 +10,7 @@ mod reg;
 pub mod registers;
 mod widths;
 
+pub use dt::{dt_frac_for_any_rounding, dt_frac_needed};
 pub use formats::{auto_guard_w, Formats};
 pub use h_method::{HMethod, HMethodError, CHEB2, CHEB3};
 pub use iter_method::{IterMethod, UnknownIterMethod};
@@ -55,6 +57,18 @@ pub enum ConfigError {
          narrow those registers or bring their binary points closer"
     )]
     TooWide { op: &'static str, bits: u32 },
+    #[error(
+        "dt {fmt} cannot hold 1/(max_len - 1) = 1/{} to within half of itself (long spans \
+         would not move): it needs at least {needs} fraction bits (e.g. --fmt dt=u{}f{needs})",
+        max_len - 1, needs + 1
+    )]
+    Dt {
+        fmt: String,
+        max_len: u32,
+        needs: u32,
+    },
+    #[error("h {0}: a polynomial needs 2 to 8 finite coefficients")]
+    BadPoly(String),
     #[error("invalid design point TOML: {0}")]
     Toml(String),
 }
@@ -92,6 +106,13 @@ impl DatapathConfig {
         if self.max_len == 0 || self.max_len > MAX_LEN_LIMIT {
             return Err(ConfigError::MaxLen(self.max_len.into()));
         }
+        // The same rule as the text parser's (`poly:c0,c1,..`), for configs built in code.
+        if let HMethod::Poly(c) = &self.h {
+            if !(2..=8).contains(&c.len()) || !c.iter().all(|v| v.is_finite()) {
+                return Err(ConfigError::BadPoly(format!("{:?}", c)));
+            }
+        }
+        dt::check(self)?;
         widths::check(self)
     }
 

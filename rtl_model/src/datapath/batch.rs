@@ -9,9 +9,25 @@ impl Datapath {
         self.run_span_with(input, |n| out.push(*n))
     }
 
+    /// [`run_span`](Self::run_span) on a span checked first ([`Datapath::check_input`]): the
+    /// library's way to refuse what the CLI refuses, for inputs built by hand.
+    pub fn try_run_span(
+        &self,
+        input: &SpanInput,
+        out: &mut Vec<Vec3Raw>,
+    ) -> Result<SpanOverflow, super::SpanError> {
+        self.check_input(input)?;
+        Ok(self.run_span(input, out))
+    }
+
     /// Run one span, handing each emitted normal (raw in N's format) to `emit` in pixel order.
+    /// The input is trusted (see [`try_run_span`](Self::try_run_span)); a span of length 0
+    /// has no pixels.
     #[inline]
     pub fn run_span_with(&self, input: &SpanInput, mut emit: impl FnMut(&Vec3Raw)) -> SpanOverflow {
+        if input.len == 0 {
+            return SpanOverflow::default();
+        }
         let s = self.run_setup(input, 0);
         let mut it = self.load(&s);
         emit(&it.n);

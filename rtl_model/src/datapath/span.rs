@@ -38,6 +38,13 @@ impl Datapath {
         Ok(len as u32)
     }
 
+    /// Whether a span built by hand is one this design point takes: its length in 1 ..=
+    /// max_len and its raw inputs in the `in` format (what `span_from_raw` checks).
+    pub fn check_input(&self, input: &SpanInput) -> Result<(), SpanError> {
+        self.span_from_raw(input.nl, input.np, input.len as u64)
+            .map(drop)
+    }
+
     /// A span from float normals, each component rounded to nearest-even into `in` (an
     /// out-of-range component takes the overflow mode's value and is counted).
     pub fn span_from_f64(
