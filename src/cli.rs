@@ -25,10 +25,16 @@ pub enum Command {
     Span(commands::span::SpanArgs),
     /// Word-width exploration: sweep register formats against slerp (no flags: the embedded default).
     Sweep(commands::sweep::SweepArgs),
+    /// The cheapest per-register word widths that meet an error target (greedy, validated).
+    Optimize(commands::optimize::OptimizeArgs),
     /// Write a VCD trace of the cycle driver (and a GTKWave savefile beside it).
     Trace(commands::trace::TraceArgs),
     /// Golden vectors for RTL testbenches and bit-accuracy regression: write, --check, --update.
     Golden(commands::golden::GoldenArgs),
+    /// Render a mesh from the datapath's normals and from slerp's: PNGs, error heatmap, montage.
+    Render(commands::render::RenderArgs),
+    /// The spans a mesh gives the unit: count, length and angle histograms.
+    Spans(commands::spans::SpansArgs),
     /// Print a design point (the default, or the one the flags describe) as TOML.
     Config(commands::config::ConfigArgs),
 }
@@ -54,7 +60,10 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Span(a) => commands::span::run(a),
         Command::Config(a) => commands::config::run(a),
         Command::Sweep(a) => commands::sweep::run(a),
+        Command::Optimize(a) => commands::optimize::run(a),
         Command::Trace(a) => commands::trace::run(a),
         Command::Golden(a) => commands::golden::run(a),
+        Command::Render(a) => commands::render::run(a),
+        Command::Spans(a) => commands::spans::run(a),
     }
 }

@@ -14,6 +14,9 @@ use std::path::PathBuf;
 #[command(group(clap::ArgGroup::new("mode").required(true).args(["out", "check", "update"])))]
 // The shared workload flags, with a golden set's defaults.
 #[command(mut_arg("workload", |a| a.hide(true)))]
+#[command(mut_arg("width", |a| a.hide(true)))]
+#[command(mut_arg("height", |a| a.hide(true)))]
+#[command(mut_arg("view", |a| a.hide(true)))]
 #[command(mut_arg("spans", |a| a.default_value("200")))]
 #[command(mut_arg("max_angle", |a| a.default_value("90")))]
 #[command(mut_arg("max_len", |a| a.default_value("64")))]

@@ -2,9 +2,12 @@
 
 pub mod config;
 pub mod golden;
+pub mod optimize;
 pub mod paper;
 pub mod quantize;
+pub mod render;
 pub mod span;
+pub mod spans;
 pub mod sweep;
 pub mod trace;
 

@@ -4,6 +4,7 @@
 //! different default (a trace is short) overrides only the default, with
 //! `#[command(mut_arg("spans", |a| a.default_value("8")))]`, never the range.
 
+use super::mesh::{MeshWorkload, ViewArgs};
 use super::{GridWorkload, RandomWorkload, Workload, WorkloadKind};
 use anyhow::bail;
 use rtl_model::config::MAX_LEN_LIMIT;
@@ -18,8 +19,10 @@ pub const MAX_SPANS: usize = 10_000_000;
 #[derive(clap::Args, Debug, Clone)]
 pub struct WorkloadArgs {
     /// Spans to run: random (angle uniform in [0, max-angle], random orientation, length uniform
-    /// in [2, max-len]) or grid (an angle x length lattice).
-    #[arg(long, value_enum, default_value = "random")]
+    /// in [2, max-len]), grid (an angle x length lattice), or mesh:SPEC (every front-facing span
+    /// of a rasterized mesh, rows split at max-len; SPEC: scene, sphere[:RINGS],
+    /// torus[:RINGS] or FILE.obj; seen as --width, --height, --view say).
+    #[arg(long, default_value = "random", value_name = "random|grid|mesh:SPEC")]
     pub workload: WorkloadKind,
     /// Seed of the workload (same seed, same spans).
     #[arg(long, default_value_t = DEFAULT_SEED)]
@@ -35,6 +38,8 @@ pub struct WorkloadArgs {
     /// for it: the pixel counter and guard bits).
     #[arg(long, default_value_t = DEFAULT_MAX_LEN, value_parser = parse_max_len)]
     pub max_len: u32,
+    #[command(flatten)]
+    pub view: ViewArgs,
 }
 
 impl Default for WorkloadArgs {
@@ -45,6 +50,7 @@ impl Default for WorkloadArgs {
             spans: DEFAULT_SPANS,
             max_angle: DEFAULT_MAX_ANGLE,
             max_len: DEFAULT_MAX_LEN,
+            view: ViewArgs::default(),
         }
     }
 }
@@ -127,7 +133,7 @@ impl WorkloadArgs {
 
     pub fn build(&self) -> anyhow::Result<Box<dyn Workload>> {
         self.validate()?;
-        Ok(match self.workload {
+        Ok(match &self.workload {
             WorkloadKind::Random => Box::new(RandomWorkload {
                 seed: self.seed,
                 spans: self.spans,
@@ -140,6 +146,9 @@ impl WorkloadArgs {
                 max_angle_deg: self.max_angle,
                 max_len: self.max_len,
             }),
+            WorkloadKind::Mesh(spec) => {
+                Box::new(MeshWorkload::new(spec, &self.view, self.max_len)?)
+            }
         })
     }
 }
