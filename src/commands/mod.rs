@@ -5,7 +5,9 @@ pub mod golden;
 pub mod optimize;
 pub mod paper;
 pub mod quantize;
+pub mod render;
 pub mod span;
+pub mod spans;
 pub mod sweep;
 pub mod trace;
 
