@@ -237,6 +237,34 @@ fn an_angle_target_is_met_on_both_workloads() {
 }
 
 #[test]
+fn a_mesh_is_validated_on_random_spans_up_to_its_largest_angle() {
+    let o = spanshade(&[
+        "optimize",
+        "--workload",
+        "mesh:sphere:6",
+        "--width",
+        "64",
+        "--height",
+        "64",
+        "--max-len",
+        "32",
+        "--validate-spans",
+        "200",
+        "-q",
+        "--format",
+        "json",
+    ]);
+    let s = &json(&o)["summary"];
+    let (search, validation) = (
+        s["search_workload"].as_str().unwrap(),
+        s["validation_workload"].as_str().unwrap(),
+    );
+    assert!(search.starts_with("mesh sphere:6"), "{search}");
+    assert!(validation.starts_with("random: 200 spans"), "{validation}");
+    assert!(s["validation_max_lsb8"].as_f64().unwrap() <= 1.0, "{s}");
+}
+
+#[test]
 fn the_answer_is_the_same_at_any_thread_count() {
     let a = run_small(&["--format", "csv", "-j", "1"]);
     let b = run_small(&["--format", "csv", "-j", "2"]);

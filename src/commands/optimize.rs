@@ -10,7 +10,7 @@ use crate::output::{human_f64, render, OutputFormat};
 use crate::progress::Progress;
 use crate::sweep::row::Target;
 use crate::workload::args::WorkloadArgs;
-use crate::workload::Prepared;
+use crate::workload::{Prepared, WorkloadKind};
 use anyhow::{anyhow, bail};
 use rtl_model::config::RegId;
 use std::path::PathBuf;
@@ -46,7 +46,9 @@ pub struct OptimizeArgs {
     /// fixed with --fmt]; the others keep the base design's format.
     #[arg(long, value_name = "REG,..")]
     pub free: Option<String>,
-    /// Seed of the independent validation workload [default: 20261214, never the search's].
+    /// Seed of the independent validation workload [default: 20261214, never the search's]; it
+    /// is the search's kind of workload with this seed, or for a mesh random spans up to the
+    /// mesh's largest angle.
     #[arg(long, value_name = "S")]
     pub validate_seed: Option<u64>,
     /// Spans of the validation workload [default: 4 × --spans].
@@ -166,8 +168,13 @@ pub fn run(a: OptimizeArgs) -> anyhow::Result<()> {
         b.build()?
     };
     let outcome = pool.install(|| -> anyhow::Result<Outcome> {
-        let search = Prepared::new(search.build()?.as_ref());
-        let validation = Prepared::new(validation.build()?.as_ref());
+        let search_p = Prepared::new(search.build()?.as_ref());
+        let validation = Prepared::new(
+            validation_for(&search, &search_p, validation)
+                .build()?
+                .as_ref(),
+        );
+        let search = search_p;
         let progress = Progress::new(1, "optimize", a.quiet);
         let on_step = |s: crate::optimize::StepInfo| {
             progress.set_length(s.start_bits);
@@ -222,6 +229,19 @@ pub fn run(a: OptimizeArgs) -> anyhow::Result<()> {
         note_raw(&text);
     }
     Ok(())
+}
+
+/// The validation workload's flags. A mesh has no seed to vary: its spans are validated
+/// against random spans up to the mesh's own largest angle and the unit's length instead.
+fn validation_for(search: &WorkloadArgs, prepared: &Prepared, v: WorkloadArgs) -> WorkloadArgs {
+    match search.workload {
+        WorkloadKind::Mesh(_) => WorkloadArgs {
+            workload: WorkloadKind::Random,
+            max_angle: prepared.max_angle_deg.clamp(1e-6, 179.0),
+            ..v
+        },
+        _ => v,
+    }
 }
 
 /// The register rows as the terminal shows them (empty cells as `-`).
