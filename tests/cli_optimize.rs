@@ -10,8 +10,9 @@ use spanshade::optimize::search::{descend, Evaluator};
 use spanshade::optimize::space::MIN_FRAC;
 use spanshade::optimize::validate::validate;
 use spanshade::optimize::{exhaustive, setup, Request};
+use spanshade::sweep::evaluate::Prepared;
 use spanshade::sweep::row::Target;
-use spanshade::workload::{Prepared, RandomWorkload};
+use spanshade::workload::RandomWorkload;
 
 fn workload(seed: u64, spans: usize) -> Prepared {
     Prepared::new(&RandomWorkload {
