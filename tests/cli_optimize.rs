@@ -10,8 +10,9 @@ use spanshade::optimize::search::{descend, Evaluator};
 use spanshade::optimize::space::MIN_FRAC;
 use spanshade::optimize::validate::validate;
 use spanshade::optimize::{exhaustive, setup, Request};
+use spanshade::sweep::evaluate::Prepared;
 use spanshade::sweep::row::Target;
-use spanshade::workload::{Prepared, RandomWorkload};
+use spanshade::workload::RandomWorkload;
 
 fn workload(seed: u64, spans: usize) -> Prepared {
     Prepared::new(&RandomWorkload {
@@ -234,6 +235,34 @@ fn an_angle_target_is_met_on_both_workloads() {
     let s = &doc["summary"];
     assert!(s["search_max_ang_deg"].as_f64().unwrap() <= 0.2, "{s}");
     assert!(s["validation_max_ang_deg"].as_f64().unwrap() <= 0.2, "{s}");
+}
+
+#[test]
+fn a_mesh_is_validated_on_random_spans_up_to_its_largest_angle() {
+    let o = spanshade(&[
+        "optimize",
+        "--workload",
+        "mesh:sphere:6",
+        "--width",
+        "64",
+        "--height",
+        "64",
+        "--max-len",
+        "32",
+        "--validate-spans",
+        "200",
+        "-q",
+        "--format",
+        "json",
+    ]);
+    let s = &json(&o)["summary"];
+    let (search, validation) = (
+        s["search_workload"].as_str().unwrap(),
+        s["validation_workload"].as_str().unwrap(),
+    );
+    assert!(search.starts_with("mesh sphere:6"), "{search}");
+    assert!(validation.starts_with("random: 200 spans"), "{validation}");
+    assert!(s["validation_max_lsb8"].as_f64().unwrap() <= 1.0, "{s}");
 }
 
 #[test]
