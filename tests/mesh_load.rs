@@ -22,6 +22,20 @@ fn polygons_are_triangulated_and_missing_normals_computed() {
 }
 
 #[test]
+fn every_object_of_a_file_is_merged() {
+    let text = "o a\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\no b\nv 0 0 1\nv 1 0 1\nv 0 1 1\nf 4 5 6\n";
+    let (m, rep) = parse(text.as_bytes(), "test").unwrap();
+    assert_eq!(rep.triangles, 2);
+    assert_eq!(m.positions.len(), 6);
+    // The second object's triangle indexes its own vertices (at z = 1).
+    let t = m.triangles[1];
+    assert!(
+        t.iter().all(|&i| m.positions[i as usize][2] == 1.0),
+        "{t:?}"
+    );
+}
+
+#[test]
 fn file_normals_are_kept_normalised() {
     let text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 2\nvn 0 3 4\nvn 1 0 0\nf 1//1 2//2 3//3\n";
     let (m, rep) = parse(text.as_bytes(), "test").unwrap();

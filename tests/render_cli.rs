@@ -146,6 +146,36 @@ fn sweep_runs_a_mesh_workload() {
 }
 
 #[test]
+fn spans_wider_than_the_fit_are_warned_about() {
+    // One big triangle facing +z whose vertex normals splay 147 degrees apart left to right.
+    let dir = tempfile::tempdir().unwrap();
+    let p = dir.path().join("wide.obj");
+    std::fs::write(
+        &p,
+        "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nvn -1 0 0.3\nvn 1 0 0.3\nvn 0 0 1\nf 1//1 2//2 3//3\n",
+    )
+    .unwrap();
+    let o = spanshade(&[
+        "spans",
+        "--mesh",
+        p.to_str().unwrap(),
+        "--view",
+        "0,0",
+        "--width",
+        "64",
+        "--height",
+        "64",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("wider than 90 degrees"),
+        "{}",
+        stderr(&o)
+    );
+    assert!(stdout(&o).contains("[90, 180]"));
+}
+
+#[test]
 fn bad_inputs_are_clear_errors() {
     let dir = tempfile::tempdir().unwrap();
     let obj = |name: &str, text: &str| {
@@ -169,6 +199,7 @@ fn bad_inputs_are_clear_errors() {
         (&["render", "--mesh", "sphere:1"], "--mesh"),
         (&["render", "--width", "0"], "--width"),
         (&["render", "--height", "99999"], "--height"),
+        (&["render", "--width", "4097"], "--width"),
         (&["render", "--view", "10"], "--view"),
         (&["render", "--view", "10,90"], "elevation"),
         (&["render", "--view", "10,20,0.5"], "distance"),

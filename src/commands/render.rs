@@ -3,7 +3,7 @@
 
 use crate::design::{parse_vec3, DesignArgs};
 use crate::output::file::{check_writable, write_file};
-use crate::output::stdout::note_raw;
+use crate::output::stdout::{note, note_raw};
 use crate::output::{render, OutputFormat};
 use crate::render::canvas::png_bytes;
 use crate::render::shade::{default_lights, DEFAULT_SPECULAR_EXP};
@@ -189,6 +189,11 @@ pub fn run(a: RenderArgs) -> anyhow::Result<()> {
     for (label, cfg) in points {
         let dp = Datapath::new(cfg).map_err(|e| anyhow!("design point `{label}`: {e}"))?;
         let raster = scene.rasterize(dp.config().max_len);
+        if frames.is_empty() {
+            for n in Scene::raster_notes(&raster) {
+                note(&n);
+            }
+        }
         let frame = render_frame(&dp, &raster, &shader)
             .map_err(|e| anyhow!("design point `{label}`: {e:#}"))?;
         frames.push((label, frame));

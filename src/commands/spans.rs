@@ -1,7 +1,7 @@
 //! `spanshade spans`: the spans a mesh gives the unit — count, length and angle histograms.
 
 use crate::mesh::histogram;
-use crate::output::stdout::note_raw;
+use crate::output::stdout::{note, note_raw};
 use crate::output::{render, OutputFormat};
 use crate::workload::args::DEFAULT_MAX_LEN;
 use crate::workload::mesh::{MeshArgs, Scene};
@@ -26,6 +26,9 @@ pub fn run(a: SpansArgs) -> anyhow::Result<()> {
     }
     let scene = Scene::load(&a.mesh.mesh, "--mesh", &a.mesh.view)?;
     let raster = scene.rasterize(a.max_len);
+    for n in Scene::raster_notes(&raster) {
+        note(&n);
+    }
     let (lengths, angles) = (
         histogram::lengths(&raster.spans),
         histogram::angles(&raster.spans),

@@ -7,16 +7,17 @@ use crate::mesh::{Mesh, MeshReport};
 use anyhow::{anyhow, bail};
 
 pub const DEFAULT_SIZE: u32 = 512;
-/// Largest image side: 16384² pixels is 256M normals.
-pub const MAX_SIZE: u32 = 16384;
+/// Largest image side. A render keeps ~21 bytes a pixel (two images, the error, the depth and
+/// owner buffers): 4096² is ~350 MB, so a typo cannot ask for gigabytes.
+pub const MAX_SIZE: u32 = 4096;
 
 /// How a mesh is seen: the image size and the camera.
 #[derive(clap::Args, Debug, Clone)]
 pub struct ViewArgs {
-    /// Image width in pixels for mesh workloads and pictures (1 to 16384).
+    /// Image width in pixels for mesh workloads and pictures (1 to 4096).
     #[arg(long, default_value_t = DEFAULT_SIZE)]
     pub width: u32,
-    /// Image height in pixels (1 to 16384).
+    /// Image height in pixels (1 to 4096).
     #[arg(long, default_value_t = DEFAULT_SIZE)]
     pub height: u32,
     /// Camera: azimuth and elevation around the mesh in degrees, optionally its distance in
@@ -121,6 +122,36 @@ impl Scene {
         rasterize(&self.mesh, &self.camera, max_len)
     }
 
+    /// What a raster left out or a unit would see outside its fit, one line each (for stderr;
+    /// empty when nothing is worth saying).
+    pub fn raster_notes(raster: &Raster) -> Vec<String> {
+        let st = &raster.stats;
+        let mut notes = Vec::new();
+        if st.behind_near > 0 {
+            notes.push(format!(
+                "note: {} triangles reach behind the camera and were dropped (move it back: --view AZ,EL,DIST)",
+                st.behind_near
+            ));
+        }
+        if st.zero_normal > 0 {
+            notes.push(format!(
+                "note: {} spans were dropped: their interpolated end normal is zero (opposite vertex normals)",
+                st.zero_normal
+            ));
+        }
+        let wide = raster
+            .spans
+            .iter()
+            .filter(|s| crate::reference::vec3::dot(s.nl, s.np) < 0.0)
+            .count();
+        if wide > 0 {
+            notes.push(format!(
+                "warning: {wide} spans are wider than 90 degrees, outside the Chebyshev fit of h (r in [0, 1])"
+            ));
+        }
+        notes
+    }
+
     /// One line: the mesh, what was dropped, the image.
     pub fn describe(&self) -> String {
         format!(
@@ -156,6 +187,9 @@ impl MeshWorkload {
     pub fn new(spec: &str, view: &ViewArgs, max_len: u32) -> anyhow::Result<MeshWorkload> {
         let scene = Scene::load(spec, "--workload", view)?;
         let raster = scene.rasterize(max_len);
+        for n in Scene::raster_notes(&raster) {
+            crate::output::stdout::note(&n);
+        }
         if raster.spans.is_empty() {
             bail!(
                 "--workload mesh:{spec}: no span is visible from --view {}",
