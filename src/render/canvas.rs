@@ -1,21 +1,14 @@
 //! An RGB canvas for the pictures: filled rectangles, blitted images, text in the project's
-//! font (drawn by plotters into the same buffer, so every machine draws the same pixels), and
+//! font (laid out and rasterized by `ab_glyph`, so every machine draws the same pixels), and
 //! PNG encoding.
 
+use ab_glyph::{point, Font, FontRef, PxScale, ScaleFont};
 use anyhow::anyhow;
 use image::ImageEncoder;
-use plotters::prelude::*;
 
-/// DejaVu Sans (Bitstream Vera license, see assets/fonts), under its own family name.
+/// DejaVu Sans (Bitstream Vera license, see assets/fonts): text renders the same on every
+/// machine without system fonts.
 static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
-const FAMILY: &str = "spanshade-render";
-
-fn register_font() {
-    static ONCE: std::sync::Once = std::sync::Once::new();
-    ONCE.call_once(|| {
-        let _ = plotters::style::register_font(FAMILY, FontStyle::Normal, FONT);
-    });
-}
 
 pub struct Canvas {
     pub width: u32,
@@ -69,20 +62,44 @@ impl Canvas {
         self.texts.push((s.into(), x, y, size));
     }
 
+    /// Lay the texts out with the font's advances and kerning and blend their coverage in
+    /// (black, so a pixel keeps (1 - coverage) of its colour).
     fn draw_texts(&mut self) -> anyhow::Result<()> {
         if self.texts.is_empty() {
             return Ok(());
         }
-        register_font();
-        let texts = std::mem::take(&mut self.texts);
-        let err = |e: &dyn std::fmt::Display| anyhow!("drawing text: {e}");
-        let root = BitMapBackend::with_buffer(&mut self.rgb, (self.width, self.height))
-            .into_drawing_area();
-        for (s, x, y, size) in &texts {
-            let style = (FAMILY, *size as f64).into_font().color(&BLACK);
-            root.draw_text(s, &style, (*x, *y)).map_err(|e| err(&e))?;
+        let font = FontRef::try_from_slice(FONT).map_err(|e| anyhow!("the embedded font: {e}"))?;
+        for (s, x, y, size) in std::mem::take(&mut self.texts) {
+            let sf = font.as_scaled(PxScale::from(size as f32));
+            let baseline = y as f32 + sf.ascent();
+            let mut caret = x as f32;
+            let mut prev = None;
+            for ch in s.chars() {
+                let id = sf.glyph_id(ch);
+                if let Some(p) = prev {
+                    caret += sf.kern(p, id);
+                }
+                prev = Some(id);
+                let glyph = id.with_scale_and_position(sf.scale(), point(caret, baseline));
+                caret += sf.h_advance(id);
+                let Some(outline) = font.outline_glyph(glyph) else {
+                    continue;
+                };
+                let b = outline.px_bounds();
+                outline.draw(|gx, gy, cov| {
+                    let (px, py) = (b.min.x as i64 + gx as i64, b.min.y as i64 + gy as i64);
+                    if px < 0 || py < 0 || px >= self.width as i64 || py >= self.height as i64 {
+                        return;
+                    }
+                    let i = 3 * (py as usize * self.width as usize + px as usize);
+                    let keep = 1.0 - cov.clamp(0.0, 1.0);
+                    for c in &mut self.rgb[i..i + 3] {
+                        *c = (*c as f32 * keep).round() as u8;
+                    }
+                });
+            }
         }
-        root.present().map_err(|e| err(&e))
+        Ok(())
     }
 
     /// The picture as PNG bytes (text drawn first).
