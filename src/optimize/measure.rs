@@ -2,8 +2,8 @@
 //! through [`measure`] and [`measure_floor`], so a change of the sweep's evaluation engine is a
 //! change here only.
 
+use crate::sweep::evaluate::Prepared;
 use crate::sweep::evaluate::{evaluate, evaluate_float, Stats};
-use crate::workload::Prepared;
 use rtl_model::config::{DatapathConfig, HMethod, IterMethod};
 use rtl_model::Datapath;
 

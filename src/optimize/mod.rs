@@ -27,8 +27,8 @@ pub mod validate;
 
 use crate::output::human_f64;
 use crate::sweep::bound::{bound_err_vec, FloatEnvelope};
+use crate::sweep::evaluate::Prepared;
 use crate::sweep::row::Target;
-use crate::workload::Prepared;
 use anyhow::bail;
 use cost::CostModel;
 use goal::{limit, meets, metric, unit};
