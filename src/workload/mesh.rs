@@ -232,4 +232,10 @@ impl Workload for MeshWorkload {
     fn spans(&self) -> Vec<SpanF64> {
         self.spans.clone()
     }
+    fn stream(&self) -> Box<dyn Iterator<Item = SpanF64> + Send + '_> {
+        Box::new(self.spans.iter().copied())
+    }
+    fn span_count(&self) -> Option<u64> {
+        Some(self.spans.len() as u64)
+    }
 }
