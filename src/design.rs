@@ -51,7 +51,7 @@ impl DesignArgs {
             cfg.max_len = l;
             // a longer unit needs a finer step (an explicit --fmt dt= below still wins)
             cfg.formats
-                .fit_dt(l)
+                .fit_minimums(l)
                 .map_err(|e| anyhow!("--unit-max-len {l}: {e}"))?;
         }
         if let Some(f) = self.frac {

@@ -120,7 +120,7 @@ impl SweepArgs {
         base.max_len = self.workload.max_len;
         // the unit is sized for the workload: its step dt too (an explicit --fmt dt= wins)
         base.formats
-            .fit_dt(base.max_len)
+            .fit_minimums(base.max_len)
             .map_err(|e| anyhow!("--max-len {}: {e}", base.max_len))?;
         let no_axes = self.frac.is_none()
             && self.guard_w.is_none()

@@ -1,6 +1,6 @@
 //! One format per register, and the `--frac F` shorthand that sizes them all.
 
-use super::registers::{Guard, RegId, NAMES, NREG, REGISTERS};
+use super::registers::{Guard, MinFrac, RegId, NAMES, NREG, REGISTERS};
 use super::ConfigError;
 use crate::fixed_point::Format;
 use serde::de::{self, MapAccess, Visitor};
@@ -84,24 +84,29 @@ impl Formats {
             })?;
         }
         let mut formats = Formats(formats);
-        // dt holds 1/(max_len - 1) to within half of itself, whatever F (see config::dt).
-        formats.fit_dt(max_len)?;
+        formats.fit_minimums(max_len)?;
         Ok(formats)
     }
 
-    /// Give `dt` at least the fraction bits that hold `1/(max_len - 1)` to within half of
-    /// itself under any rounding (keeping its integer bits); a `dt` with enough is unchanged.
-    pub fn fit_dt(&mut self, max_len: u32) -> Result<(), ConfigError> {
-        let dt = &mut self.0[RegId::Dt.index()];
-        let need = super::dt_frac_for_any_rounding(max_len) as i32;
-        if dt.frac() < need {
-            let int_bits = dt.width() as i32 - dt.frac();
-            *dt = Format::new(dt.is_signed(), (need + int_bits) as u32, need).map_err(|e| {
-                ConfigError::Format {
-                    reg: RegId::Dt.name().to_string(),
-                    source: e,
-                }
-            })?;
+    /// Give every register with a [`MinFrac`] floor (dt: the step of the longest span, see
+    /// `config::dt`) at least the fraction bits its floor asks for a unit of `max_len`
+    /// pixels, keeping its integer bits; a register with enough is unchanged.
+    pub fn fit_minimums(&mut self, max_len: u32) -> Result<(), ConfigError> {
+        for reg in &REGISTERS {
+            let need = match reg.frac.min_frac {
+                MinFrac::None => continue,
+                MinFrac::StepOfLongestSpan => super::dt_frac_for_any_rounding(max_len) as i32,
+            };
+            let f = &mut self.0[reg.id.index()];
+            if f.frac() < need {
+                let int_bits = f.width() as i32 - f.frac();
+                *f = Format::new(f.is_signed(), (need + int_bits) as u32, need).map_err(|e| {
+                    ConfigError::Format {
+                        reg: reg.name.to_string(),
+                        source: e,
+                    }
+                })?;
+            }
         }
         Ok(())
     }

@@ -107,14 +107,25 @@ pub enum Guard {
     D,
 }
 
-/// How `--frac F` sizes a register: `F + guard` fraction bits and `int_bits` integer bits
-/// (the sign bit included), from the register's value range (SPEC §4, ψ up to 90° with some
-/// margin beyond).
+/// A floor on a register's fraction bits that follows the unit's maximum span length,
+/// whatever `--frac` says.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MinFrac {
+    None,
+    /// Enough to hold `1/(max_len - 1)` to within half of itself under any rounding
+    /// ([`super::dt_frac_for_any_rounding`]): the step `dt` of the longest span.
+    StepOfLongestSpan,
+}
+
+/// How `--frac F` sizes a register: `F + guard` fraction bits (at least `min_frac`) and
+/// `int_bits` integer bits (the sign bit included), from the register's value range (SPEC §4,
+/// ψ up to 90° with some margin beyond).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct FracRule {
     pub signed: bool,
     pub int_bits: u32,
     pub guard: Guard,
+    pub min_frac: MinFrac,
 }
 
 const fn s(int_bits: u32, guard: Guard) -> FracRule {
@@ -122,6 +133,7 @@ const fn s(int_bits: u32, guard: Guard) -> FracRule {
         signed: true,
         int_bits,
         guard,
+        min_frac: MinFrac::None,
     }
 }
 
@@ -130,6 +142,7 @@ const fn u(int_bits: u32) -> FracRule {
         signed: false,
         int_bits,
         guard: Guard::None,
+        min_frac: MinFrac::None,
     }
 }
 
@@ -331,7 +344,7 @@ register_table! {
     /// Δt = 1/(len - 1) (from a reciprocal ROM).
     Dt "dt" {
         role: Role::Setup, shape: Shape::Scalar, uses: Uses::Always, reset: 0,
-        frac: u(1),
+        frac: FracRule { min_frac: MinFrac::StepOfLongestSpan, ..u(1) },
         golden: Golden::Setup { file: "dt.hex", name: "dt" },
         trace: Some(TraceGroup::Setup), listing: 30, csv: 110,
     }
