@@ -51,7 +51,7 @@ pub fn parse(bytes: &[u8], what: &str) -> anyhow::Result<(Mesh, MeshReport)> {
             given.extend(n.chunks_exact(3).map(|v| [v[0], v[1], v[2]]));
         } else {
             // A missing normal: marked unusable, computed below.
-            given.extend(std::iter::repeat([0.0; 3]).take(p.len() / 3));
+            given.extend(std::iter::repeat_n([0.0; 3], p.len() / 3));
         }
         for t in m.mesh.indices.chunks_exact(3) {
             mesh.triangles

@@ -82,7 +82,7 @@ impl Hist {
             self.counts.push(0);
         } else if b < self.lo {
             let grow = self.lo - b;
-            self.counts.splice(0..0, std::iter::repeat(0).take(grow));
+            self.counts.splice(0..0, std::iter::repeat_n(0, grow));
             self.lo = b;
         } else if b >= self.lo + self.counts.len() {
             self.counts.resize(b - self.lo + 1, 0);

@@ -138,7 +138,7 @@ impl Ranges {
     pub fn all_fit(&self, f: &rtl_model::config::Formats) -> bool {
         RegId::ALL
             .iter()
-            .all(|&r| self.get(r).map_or(true, |range| range.fits(f[r])))
+            .all(|&r| self.get(r).is_none_or(|range| range.fits(f[r])))
     }
 }
 
