@@ -50,11 +50,33 @@ pub struct SpanReport {
     pub setup: Vec<RegRow>,
     pub overflows: Vec<OverflowRow>,
     pub pixels: Vec<PixelRow>,
+    /// NaN for an antiparallel span, where there is no reference to measure against.
     pub max_err_vec: f64,
     pub floor_max_err_vec: f64,
+    /// Nl = -Np: slerp is undefined (every great circle joins them), so no error is measured.
+    pub antiparallel: bool,
+    /// Pixels whose N is the zero vector (all three raw words 0): no direction to shade with.
+    pub zero_n_pixels: Vec<u32>,
 }
 
 impl SpanReport {
+    /// What the summary must say beside the errors: an antiparallel span, zero-N pixels.
+    pub fn degenerate_summary(&self) -> String {
+        let mut s = String::new();
+        if self.antiparallel {
+            s += "; antiparallel span (Nl = -Np): slerp is undefined, no error is measured";
+        }
+        if !self.zero_n_pixels.is_empty() {
+            let list: Vec<String> = self.zero_n_pixels.iter().map(|i| i.to_string()).collect();
+            s += &format!(
+                "; {} pixel(s) with N = 0 (no direction): i = {}",
+                self.zero_n_pixels.len(),
+                list.join(", ")
+            );
+        }
+        s
+    }
+
     /// `REG=count` for every register that overflowed, or `none`.
     pub fn overflow_summary(&self) -> String {
         if self.overflows.is_empty() {
@@ -130,11 +152,26 @@ pub fn run_one(dp: &Datapath, span: &SpanF64) -> anyhow::Result<SpanReport> {
     coeffs.pixels(dp.config().iter, out.len(), &mut floor);
     let mut pixels = Vec::with_capacity(out.len());
     let (mut max_err, mut floor_max) = (0.0f64, 0.0f64);
+    // ψ = 180°: slerp's sin ψ is 0 and its fallback (normalised lerp) has the zero vector at
+    // t = 1/2; an error of 0 there would claim a match where nothing can be compared.
+    let antiparallel = 1.0 + crate::reference::vec3::dot(span.nl, span.np) <= 1e-9;
+    let mut zero_n_pixels = Vec::new();
     for ((i, raw), float) in (0u32..).zip(&out).zip(&floor) {
         let t = t_of(i, span.len);
         let n = raw.map(|r| value(nf, r));
+        if raw.iter().all(|&w| w == 0) {
+            zero_n_pixels.push(i);
+        }
         let r = slerp(span.nl, span.np, t);
-        let e = PixelError::of(n, r);
+        let e = if antiparallel {
+            PixelError {
+                vec: f64::NAN,
+                ang_deg: f64::NAN,
+                len: PixelError::of(n, r).len,
+            }
+        } else {
+            PixelError::of(n, r)
+        };
         max_err = max_err.max(e.vec);
         floor_max = floor_max.max(PixelError::of(*float, r).vec);
         pixels.push(PixelRow {
@@ -158,7 +195,9 @@ pub fn run_one(dp: &Datapath, span: &SpanF64) -> anyhow::Result<SpanReport> {
         setup: setup_rows(dp, &setup),
         overflows: overflow_rows(&ovf),
         pixels,
-        max_err_vec: max_err,
-        floor_max_err_vec: floor_max,
+        max_err_vec: if antiparallel { f64::NAN } else { max_err },
+        floor_max_err_vec: if antiparallel { f64::NAN } else { floor_max },
+        antiparallel,
+        zero_n_pixels,
     })
 }

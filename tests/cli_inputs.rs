@@ -167,3 +167,24 @@ fn dt_is_sized_for_a_long_unit_and_a_short_dt_is_refused_naming_the_bits() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).contains("dt = \"u22f21\""), "{}", stdout(&o));
 }
+
+#[test]
+fn an_antiparallel_span_and_zero_n_pixels_are_reported_not_folded_into_error_0() {
+    let args = ["span", "--nl", "1,0,0", "--np", "-1,0,0", "--len", "3", "--h", "cheb2"];
+    let o = spanshade(&args);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    assert!(!out.contains("max err_vec 0 "), "{out}");
+    assert!(out.contains("antiparallel span"), "{out}");
+    assert!(out.contains("1 pixel(s) with N = 0 (no direction): i = 1"), "{out}");
+    let mut j = args.to_vec();
+    j.extend(["--format", "json"]);
+    let doc: serde_json::Value = serde_json::from_str(&stdout(&spanshade(&j))).unwrap();
+    assert_eq!(doc["antiparallel"], true);
+    assert_eq!(doc["zero_n_pixels"], serde_json::json!([1]));
+    assert!(doc["max_err_vec"].is_null(), "{}", doc["max_err_vec"]);
+    // an ordinary span says neither
+    let o = spanshade(&["span", "--nl", "1,0,0", "--np", "0,1,0", "--len", "5"]);
+    let out = stdout(&o);
+    assert!(!out.contains("antiparallel") && !out.contains("N = 0"), "{out}");
+}

@@ -36,11 +36,12 @@ pub fn run(a: SpanArgs) -> anyhow::Result<()> {
     let dp = Datapath::new(cfg).map_err(|e| anyhow!("design point: {e}"))?;
     let rep = run_one(&dp, &span.span)?;
     let summary = format!(
-        "setup latency {} clocks; max err_vec {} (float quadratic, nothing quantized: {}); overflows: {}",
+        "setup latency {} clocks; max err_vec {} (float quadratic, nothing quantized: {}); overflows: {}{}",
         dp.setup_latency(),
         rep.max_err_vec,
         rep.floor_max_err_vec,
-        rep.overflow_summary()
+        rep.overflow_summary(),
+        rep.degenerate_summary()
     );
     match a.format {
         OutputFormat::Table => {
@@ -70,6 +71,8 @@ pub fn run(a: SpanArgs) -> anyhow::Result<()> {
                 "overflows": rep.overflows,
                 "max_err_vec": rep.max_err_vec,
                 "floor_max_err_vec": rep.floor_max_err_vec,
+                "antiparallel": rep.antiparallel,
+                "zero_n_pixels": rep.zero_n_pixels,
                 "pixels": rep.pixels,
             });
             let mut bytes = serde_json::to_vec_pretty(&doc)?;
