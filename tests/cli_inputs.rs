@@ -170,13 +170,18 @@ fn dt_is_sized_for_a_long_unit_and_a_short_dt_is_refused_naming_the_bits() {
 
 #[test]
 fn an_antiparallel_span_and_zero_n_pixels_are_reported_not_folded_into_error_0() {
-    let args = ["span", "--nl", "1,0,0", "--np", "-1,0,0", "--len", "3", "--h", "cheb2"];
+    let args = [
+        "span", "--nl", "1,0,0", "--np", "-1,0,0", "--len", "3", "--h", "cheb2",
+    ];
     let o = spanshade(&args);
     assert!(o.status.success(), "{}", stderr(&o));
     let out = stdout(&o);
     assert!(!out.contains("max err_vec 0 "), "{out}");
     assert!(out.contains("antiparallel span"), "{out}");
-    assert!(out.contains("1 pixel(s) with N = 0 (no direction): i = 1"), "{out}");
+    assert!(
+        out.contains("1 pixel(s) with N = 0 (no direction): i = 1"),
+        "{out}"
+    );
     let mut j = args.to_vec();
     j.extend(["--format", "json"]);
     let doc: serde_json::Value = serde_json::from_str(&stdout(&spanshade(&j))).unwrap();
@@ -186,5 +191,29 @@ fn an_antiparallel_span_and_zero_n_pixels_are_reported_not_folded_into_error_0()
     // an ordinary span says neither
     let o = spanshade(&["span", "--nl", "1,0,0", "--np", "0,1,0", "--len", "5"]);
     let out = stdout(&o);
-    assert!(!out.contains("antiparallel") && !out.contains("N = 0"), "{out}");
+    assert!(
+        !out.contains("antiparallel") && !out.contains("N = 0"),
+        "{out}"
+    );
+}
+
+#[test]
+fn sweep_rows_count_pixels_whose_n_is_zero() {
+    // N = s3f-1 has a step of 2: every unit normal rounds to the zero vector
+    for (fmt, zero) in [("N=s3f-1", true), ("N=s24f22", false)] {
+        let o = spanshade(&[
+            "sweep", "--spans", "20", "--fmt", fmt, "--format", "csv", "-q",
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let text = stdout(&o);
+        let mut lines = text.lines();
+        let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let row: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let at = |c: &str| row[header.iter().position(|h| *h == c).unwrap()];
+        let n: u64 = at("zero_n_pixels").parse().unwrap();
+        assert_eq!(n > 0, zero, "{fmt}: {n}");
+        if zero {
+            assert_eq!(at("zero_n_pixels"), at("pixels"));
+        }
+    }
 }

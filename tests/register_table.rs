@@ -70,6 +70,7 @@ fn the_sweep_has_one_fmt_column_per_register() {
         max_err_lsb8: 2.0,
         overflows: 0,
         overflow_regs: String::new(),
+        zero_n_pixels: 0,
         floor_max_err_vec: 0.1,
         floor_max_err_ang_deg: 0.1,
         floor_max_err_lsb8: 0.1,

@@ -134,6 +134,8 @@ pub struct Stats {
     pub max_err_len: f64,
     pub pixels: u64,
     pub overflow: SpanOverflow,
+    /// Pixels whose N is the zero vector (no direction: counted, not folded into an error).
+    pub zero_n_pixels: u64,
 }
 
 impl Stats {
@@ -154,6 +156,8 @@ pub struct Accum<H = Hist> {
     max_len: f64,
     pixels: u64,
     pub overflow: SpanOverflow,
+    /// Pixels whose N is the zero vector.
+    pub zero_n: u64,
     hist: H,
 }
 
@@ -216,6 +220,7 @@ impl Accum {
         self.max_len = self.max_len.max(g.max_len);
         self.pixels += g.pixels;
         self.overflow.merge(&g.overflow);
+        self.zero_n += g.zero_n;
     }
 
     pub fn finish(&self) -> Stats {
@@ -234,6 +239,7 @@ impl Accum {
             max_err_len: self.max_len,
             pixels: n,
             overflow: self.overflow,
+            zero_n_pixels: self.zero_n,
         }
     }
 }

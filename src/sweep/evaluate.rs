@@ -93,6 +93,7 @@ impl Evaluator {
                 }
             }
             for (i, n) in out.iter().enumerate() {
+                acc.zero_n += (*n == [0.0; 3]) as u64;
                 acc.add(PixelError::of(*n, g.refs[base + i]));
             }
             base += s.len as usize;

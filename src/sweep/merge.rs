@@ -373,6 +373,7 @@ impl Merged {
                 max_err_lsb8: num("max_err_lsb8")?,
                 overflows: int("overflows")?,
                 overflow_regs: text("overflow_regs")?,
+                zero_n_pixels: int("zero_n_pixels")?,
                 floor_max_err_vec: num("floor_max_err_vec")?,
                 floor_max_err_ang_deg: num("floor_max_err_ang_deg")?,
                 floor_max_err_lsb8: num("floor_max_err_lsb8")?,

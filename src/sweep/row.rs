@@ -42,6 +42,8 @@ pub struct SweepRow {
     pub overflows: u64,
     /// Per register, `REG=count` for those that overflowed (empty if none).
     pub overflow_regs: String,
+    /// Pixels whose N is the zero vector (no direction to shade with).
+    pub zero_n_pixels: u64,
     pub floor_max_err_vec: f64,
     pub floor_max_err_ang_deg: f64,
     pub floor_max_err_lsb8: f64,
@@ -57,7 +59,7 @@ pub struct SweepRow {
 /// The columns in order. Written out (not derived) so that the `fmt_` columns are the table's.
 impl Serialize for SweepRow {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let mut st = s.serialize_struct("SweepRow", 23 + NREG)?;
+        let mut st = s.serialize_struct("SweepRow", 24 + NREG)?;
         st.serialize_field("config", &self.config)?;
         st.serialize_field("label", &self.label)?;
         for reg in in_csv_order() {
@@ -77,6 +79,7 @@ impl Serialize for SweepRow {
         st.serialize_field("max_err_lsb8", &self.max_err_lsb8)?;
         st.serialize_field("overflows", &self.overflows)?;
         st.serialize_field("overflow_regs", &self.overflow_regs)?;
+        st.serialize_field("zero_n_pixels", &self.zero_n_pixels)?;
         st.serialize_field("floor_max_err_vec", &self.floor_max_err_vec)?;
         st.serialize_field("floor_max_err_ang_deg", &self.floor_max_err_ang_deg)?;
         st.serialize_field("floor_max_err_lsb8", &self.floor_max_err_lsb8)?;
@@ -140,6 +143,7 @@ pub fn rows(results: &[PointResult], target: Option<Target>) -> Vec<SweepRow> {
                 max_err_lsb8: r.stats.max_err_lsb8(),
                 overflows: r.stats.overflow.total(),
                 overflow_regs: r.stats.overflow.summary(),
+                zero_n_pixels: r.stats.zero_n_pixels,
                 floor_max_err_vec: r.floor.max_err_vec,
                 floor_max_err_ang_deg: r.floor.max_err_ang_deg,
                 floor_max_err_lsb8: r.floor.max_err_lsb8(),
