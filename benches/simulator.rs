@@ -10,11 +10,16 @@ use spanshade::trace::vcd_observer::VcdObserver;
 use spanshade::workload::{RandomWorkload, SpanF64, Workload};
 
 fn workload() -> Vec<SpanF64> {
+    spans_up_to(256)
+}
+
+/// 2000 spans of 2 ..= `max_len` pixels.
+fn spans_up_to(max_len: u32) -> Vec<SpanF64> {
     RandomWorkload {
         seed: 1,
         spans: 2000,
         max_angle_deg: 30.0,
-        max_len: 256,
+        max_len,
     }
     .spans()
 }
@@ -46,41 +51,59 @@ fn plain_fdiff(dp: &Datapath, inputs: &[SpanInput]) -> i64 {
     sum
 }
 
+/// The batch driver against the plain loop over the same spans (pixels/s), and the setup stage
+/// alone (spans/s: its time per span is the reciprocal), on the default spans (len 2..256) and
+/// on short spans (len 2..16, where setup dominates, as on real meshes).
 fn batch_vs_plain(c: &mut Criterion) {
     let dp = Datapath::new(DatapathConfig::default()).unwrap();
-    let spans = workload();
-    let inputs: Vec<SpanInput> = spans
-        .iter()
-        .map(|s| dp.span_from_f64(s.nl, s.np, s.len as u64).unwrap())
-        .collect();
-    let pixels: u64 = inputs.iter().map(|s| s.len as u64).sum();
-    let mut g = c.benchmark_group("pixels");
-    g.throughput(Throughput::Elements(pixels));
-    // Both fold every emitted normal into a checksum, so that both do the same output work
-    // and neither is measured writing 8-16 MB of pixels to memory.
-    g.bench_function("batch_driver_default", |b| {
-        b.iter(|| {
-            let mut sum = 0i64;
-            for s in &inputs {
-                black_box(
-                    dp.run_span_with(s, |n| sum = sum.wrapping_add((n[0] ^ n[1] ^ n[2]) as i64)),
-                );
-            }
-            black_box(sum)
-        })
-    });
-    g.bench_function("plain_integer_fdiff", |b| {
-        b.iter(|| black_box(plain_fdiff(&dp, &inputs)))
-    });
-    // What both of the above spend in the (shared) setup stage.
-    g.bench_function("setup_only", |b| {
-        b.iter(|| {
-            for s in &inputs {
-                black_box(dp.run_setup(s, 0));
-            }
-        })
-    });
-    g.finish();
+    for (name, max_len) in [("pixels", 256), ("pixels_short", 16)] {
+        let spans = spans_up_to(max_len);
+        let inputs: Vec<SpanInput> = spans
+            .iter()
+            .map(|s| dp.span_from_f64(s.nl, s.np, s.len as u64).unwrap())
+            .collect();
+        let pixels: u64 = inputs.iter().map(|s| s.len as u64).sum();
+        let mut g = c.benchmark_group(name);
+        g.throughput(Throughput::Elements(pixels));
+        // Both fold every emitted normal into a checksum, so that both do the same output work
+        // and neither is measured writing 8-16 MB of pixels to memory.
+        g.bench_function("batch_driver_default", |b| {
+            b.iter(|| {
+                let mut sum = 0i64;
+                for s in &inputs {
+                    black_box(
+                        dp.run_span_with(s, |n| {
+                            sum = sum.wrapping_add((n[0] ^ n[1] ^ n[2]) as i64)
+                        }),
+                    );
+                }
+                black_box(sum)
+            })
+        });
+        g.bench_function("plain_integer_fdiff", |b| {
+            b.iter(|| black_box(plain_fdiff(&dp, &inputs)))
+        });
+        g.finish();
+        let mut g = c.benchmark_group(format!("{name}_setup"));
+        g.throughput(Throughput::Elements(inputs.len() as u64));
+        // What both of the above spend in the (shared) setup stage, per span: the i64 path
+        // the batch driver takes, and the general i128 steps the cycle driver takes.
+        g.bench_function("setup_only", |b| {
+            b.iter(|| {
+                for s in &inputs {
+                    black_box(dp.run_setup(s, 0));
+                }
+            })
+        });
+        g.bench_function("setup_general_i128", |b| {
+            b.iter(|| {
+                for s in &inputs {
+                    black_box(dp.run_setup_general(s, 0));
+                }
+            })
+        });
+        g.finish();
+    }
 }
 
 fn cycle_driver(c: &mut Criterion) {

@@ -19,9 +19,26 @@ impl Datapath {
         it.ovf
     }
 
-    /// The setup stage alone: the span's setup registers after its last setup step.
+    /// The setup stage alone: the span's setup registers after its last setup step. In
+    /// `i64` where every intermediate fits (`setup64.rs`), else by the cycle driver's steps.
+    #[inline]
     pub fn run_setup(&self, input: &SpanInput, span: u64) -> SetupRegs {
-        let mut s = SetupRegs::accept(input, span);
+        let latched = SetupRegs::accept(input, span);
+        if self.setup64 {
+            let mut s = latched;
+            if self.setup_i64(&mut s).is_some() {
+                return s;
+            }
+        }
+        self.run_setup_steps(latched)
+    }
+
+    /// The general setup: the cycle driver's steps, one after another, in `i128`.
+    pub fn run_setup_general(&self, input: &SpanInput, span: u64) -> SetupRegs {
+        self.run_setup_steps(SetupRegs::accept(input, span))
+    }
+
+    fn run_setup_steps(&self, mut s: SetupRegs) -> SetupRegs {
         for k in 0..self.schedule().len() {
             self.setup_step(k, &mut s);
         }

@@ -68,6 +68,7 @@ mod iterate;
 mod overflow;
 mod regs;
 mod setup;
+mod setup64;
 mod span;
 
 pub use cycle::{
@@ -117,6 +118,8 @@ pub struct Datapath {
     /// The fdiff loop's adders: N + W into N, W + D into W.
     add_nw: adder::Adder,
     add_wd: adder::Adder,
+    /// The batch driver's setup may run in `i64` (every format fits; see `setup64.rs`).
+    setup64: bool,
 }
 
 const CHECKED: &str = "exact intermediate exceeds 128 bits despite the design-point width check";
@@ -140,7 +143,7 @@ impl Datapath {
         let (n, w, d) = (f[RegId::N], f[RegId::W], f[RegId::D]);
         let add_nw = adder::Adder::new(n, w, n, cfg.rounding, cfg.overflow);
         let add_wd = adder::Adder::new(w, d, w, cfg.rounding, cfg.overflow);
-        Ok(Datapath {
+        let mut dp = Datapath {
             add_nw,
             add_wd,
             rounding: cfg.rounding,
@@ -150,7 +153,10 @@ impl Datapath {
             coef,
             coef_overflows,
             schedule,
-        })
+            setup64: false,
+        };
+        dp.setup64 = dp.setup_fits_i64();
+        Ok(dp)
     }
 
     pub fn config(&self) -> &DatapathConfig {

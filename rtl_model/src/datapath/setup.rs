@@ -90,7 +90,7 @@ impl Datapath {
     }
 
     /// The ideal h of r's exact value, in f64 (correctly rounded sqrt and divide), then rounded.
-    fn exact_h(&self, s: &mut SetupRegs, cycle: u32) -> i128 {
+    pub(super) fn exact_h(&self, s: &mut SetupRegs, cycle: u32) -> i128 {
         let fmt = self.format(RegId::H);
         let r = self.ex(RegId::R, s.r).to_f64();
         let ideal = 1.0 / (2.0 * (1.0 + r)).sqrt();
