@@ -269,7 +269,7 @@ mod tests {
             let f = dp.format(RegId::In);
             // any raw inputs of the `in` format, not only unit vectors
             let span = (f.max_raw() - f.min_raw() + 1) as u128;
-            let w = |k: usize| (f.min_raw() + ((raw[k] as u128) % span) as i128);
+            let w = |k: usize| f.min_raw() + ((raw[k] as u128) % span) as i128;
             let input = SpanInput {
                 nl: [w(0), w(1), w(2)],
                 np: [w(3), w(4), w(5)],
