@@ -67,7 +67,9 @@ pub struct SweepArgs {
     /// Target: max angle to slerp in degrees.
     #[arg(long, value_name = "X", allow_negative_numbers = true)]
     pub target_ang_deg: Option<f64>,
-    /// Output: a table, CSV (one row per design point) or JSON (the same fields).
+    /// Output: a table, CSV (one row per design point) or JSON (the same fields). max, mean and
+    /// rms errors are exact; p999_err_vec comes from a log histogram: an upper bound on the
+    /// exact nearest-rank p99.9, at most 0.79% (2^-7) above it.
     #[arg(long, value_enum, default_value_t)]
     pub format: OutputFormat,
     /// Write the output to FILE instead of stdout. While the sweep runs, the results so far are
