@@ -25,6 +25,7 @@
 //! assert!((out[2][1] - (1 << 22)).abs() < 8 && out[2][0].abs() < 8);
 //! ```
 
+pub mod back;
 pub mod config;
 pub mod datapath;
 pub mod fixed_point;

@@ -154,6 +154,7 @@ pub fn check(dir: &Path) -> anyhow::Result<CheckReport> {
     );
     let mut pixel_base = 0usize;
     let mut out = Vec::new();
+    let mut inputs = Vec::with_capacity(m.spans);
     let axes = ["x", "y", "z"];
     for span in 0..m.spans {
         let v3 = |w: &Vec<i128>| [w[3 * span], w[3 * span + 1], w[3 * span + 2]];
@@ -161,6 +162,7 @@ pub fn check(dir: &Path) -> anyhow::Result<CheckReport> {
             .span_from_raw(v3(nl), v3(np), len[span] as u64)
             .map_err(|e| anyhow!("{}: span {span}: {e}", dir.display()))?;
         let setup = dp.run_setup(&input, 0);
+        inputs.push(input);
         out.clear();
         dp.run_span(&input, &mut out);
         if pixel_base + out.len() > m.pixels {
@@ -216,5 +218,6 @@ pub fn check(dir: &Path) -> anyhow::Result<CheckReport> {
             m.pixels
         );
     }
+    super::timing::check_timing(dir, &m, &dp, &inputs, &mut report)?;
     Ok(report)
 }

@@ -6,7 +6,7 @@ use rtl_model::fixed_point::Format;
 use serde::{Deserialize, Serialize};
 
 pub const MANIFEST: &str = "manifest.toml";
-pub const VERSION: u32 = 1;
+pub const VERSION: u32 = 2;
 
 /// What one hex file holds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -149,6 +149,10 @@ pub struct Manifest {
     pub max_len: u32,
     pub pixels: usize,
     pub setup_latency: u32,
+    /// SHA-256 of the design point's TOML; `digest.hex` holds it for a testbench to check.
+    pub design_sha256: String,
     pub design: DatapathConfig,
+    /// The coefficient ROM words and the dt ROM rule.
+    pub rom: super::rom::Rom,
     pub files: Vec<FileEntry>,
 }

@@ -8,10 +8,14 @@
 
 mod check;
 mod files;
+mod rom;
 mod spans;
+mod timing;
 mod write;
 
 pub use check::{check, read_manifest, CheckReport, Mismatch};
 pub use files::{FileEntry, Manifest, Signal, SIGNALS};
+pub use rom::Rom;
 pub use spans::golden_spans;
+pub use timing::{design_sha256, flag_word, run_timing, Timing, TIMING_FILES};
 pub use write::{write_set, GoldenParams};

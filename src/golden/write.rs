@@ -74,6 +74,11 @@ pub fn write_set(dir: &Path, dp: &Datapath, p: &GoldenParams) -> anyhow::Result<
             sha256: sha256_hex(text.as_bytes()),
         });
     }
+    let pixels = inputs.iter().map(|s| s.len as usize).sum();
+    for (entry, text) in super::timing::timing_files(dp, &inputs, pixels)? {
+        write_atomic(&dir.join(&entry.name), text.as_bytes(), "--out")?;
+        files.push(entry);
+    }
     let manifest = Manifest {
         version: VERSION,
         command: p.command.clone(),
@@ -81,9 +86,11 @@ pub fn write_set(dir: &Path, dp: &Datapath, p: &GoldenParams) -> anyhow::Result<
         spans: inputs.len(),
         max_angle: p.max_angle,
         max_len: p.max_len,
-        pixels: inputs.iter().map(|s| s.len as usize).sum(),
+        pixels,
         setup_latency: dp.setup_latency(),
+        design_sha256: super::timing::design_sha256(cfg),
         design: cfg.clone(),
+        rom: super::rom::rom(dp),
         files,
     };
     let text = format!(

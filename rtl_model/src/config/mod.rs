@@ -11,6 +11,7 @@ pub use formats::{auto_guard_w, Formats};
 pub use h_method::{HMethod, HMethodError, CHEB2, CHEB3};
 pub use iter_method::{IterMethod, UnknownIterMethod};
 pub use reg::{RegId, UnknownRegister, NREG};
+pub use widths::{intermediates, Intermediate, Sized, RTL_MAX_WIDTH};
 
 use crate::fixed_point::{FormatError, OverflowMode, Rounding};
 use serde::{Deserialize, Serialize};

@@ -94,3 +94,170 @@ pub fn check(cfg: &DatapathConfig) -> Result<(), ConfigError> {
     }
     Ok(())
 }
+
+/// An exact intermediate's size: a signed (two's-complement) word of `width` bits with `frac`
+/// fraction bits. Every register value enters arithmetic as such a word (an unsigned format
+/// gains a zero sign bit), so RTL needs one kind of arithmetic and the sizes compose by two
+/// rules: a product of `a` and `b` bits takes `a + b` bits, a sum one bit more than its wider
+/// operand once both are aligned to the finer binary point. Both bounds hold for every operand
+/// value, so an intermediate of this size is exact.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Sized {
+    pub width: u32,
+    pub frac: i32,
+}
+
+impl Sized {
+    /// A register of format `f`, as a signed word.
+    pub fn of(f: Format) -> Sized {
+        Sized {
+            width: f.width() + !f.is_signed() as u32,
+            frac: f.frac(),
+        }
+    }
+    /// The smallest signed word holding the constant `raw · 2^-frac`.
+    pub fn constant(raw: i128, frac: i32) -> Sized {
+        let mag = if raw < 0 { !raw } else { raw };
+        Sized {
+            width: 129 - mag.leading_zeros(),
+            frac,
+        }
+    }
+    pub fn mul(self, b: Sized) -> Sized {
+        Sized {
+            width: self.width + b.width,
+            frac: self.frac + b.frac,
+        }
+    }
+    /// The aligned operand widths of a sum: (width of self, width of b) at the finer point.
+    pub fn aligned(self, b: Sized) -> (u32, u32, i32) {
+        let f = self.frac.max(b.frac);
+        (
+            self.width + (f - self.frac) as u32,
+            b.width + (f - b.frac) as u32,
+            f,
+        )
+    }
+    /// A sum or a difference.
+    pub fn add(self, b: Sized) -> Sized {
+        let (wa, wb, f) = self.aligned(b);
+        Sized {
+            width: wa.max(wb) + 1,
+            frac: f,
+        }
+    }
+    /// Times 2^k: no hardware, the binary point moves.
+    pub fn scale_pow2(self, k: i32) -> Sized {
+        Sized {
+            width: self.width,
+            frac: self.frac - k,
+        }
+    }
+}
+
+/// One exact intermediate of the datapath, in the order of operations of `crate::datapath`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Intermediate {
+    /// Stable identifier (the RTL names its wire after it).
+    pub key: String,
+    /// The setup step or iteration stage that forms it.
+    pub stage: &'static str,
+    /// What it computes.
+    pub expr: String,
+    pub size: Sized,
+}
+
+/// The widest intermediate the RTL emitter builds (the model's own exact arithmetic is 128-bit).
+pub const RTL_MAX_WIDTH: u32 = 128;
+
+/// Every exact intermediate of the design point, its signed width and binary point. The RTL
+/// emitter sizes its wires by the same rules ([`Sized`]); `spanshade config --widths` prints
+/// this table.
+pub fn intermediates(cfg: &DatapathConfig) -> Vec<Intermediate> {
+    let f = &cfg.formats;
+    let mut v = Vec::new();
+    let mut put = |key: &str, stage: &'static str, expr: &str, size: Sized| {
+        v.push(Intermediate {
+            key: key.to_string(),
+            stage,
+            expr: expr.to_string(),
+            size,
+        });
+        size
+    };
+    let (inp, r, h, coef, s, g, p, dt) = (
+        Sized::of(f.input),
+        Sized::of(f.r),
+        Sized::of(f.h),
+        Sized::of(f.coef),
+        Sized::of(f.s),
+        Sized::of(f.g),
+        Sized::of(f.p),
+        Sized::of(f.dt),
+    );
+    let prod = put("rp", "prep", "Nl.c·Np.c (each component)", inp.mul(inp));
+    let two = put("rs2", "prep", "Nl.x·Np.x + Nl.y·Np.y", prod.add(prod));
+    put(
+        "rs3",
+        "prep",
+        "r exact: the whole dot product",
+        two.add(prod),
+    );
+    put("se", "prep", "Nl + Np (S exact)", inp.add(inp));
+    if let Some(c) = cfg.h.coefficients() {
+        let n = c.len() - 1;
+        for j in 0..n {
+            let acc = if j == 0 { coef } else { h };
+            let what = if j == 0 { "c_n·r" } else { "h·r" };
+            let m = put(
+                &format!("hm{j}"),
+                "h",
+                &format!("h step {}: {what}", j + 1),
+                acc.mul(r),
+            );
+            put(
+                &format!("hs{j}"),
+                "h",
+                &format!("h step {}: {what} + c_{} (h exact)", j + 1, n - 1 - j),
+                m.add(coef),
+            );
+        }
+    }
+    let k = put(
+        "k2",
+        "G",
+        "2 - 4h",
+        Sized::constant(2, 0).add(h.scale_pow2(2)),
+    );
+    put("ge", "G", "(2 - 4h)·S (G exact)", k.mul(s));
+    let diff = put("pd", "PQ", "Np - Nl", inp.add(inp));
+    put("pe", "PQ", "(Np - Nl) - G (P exact)", diff.add(g));
+    let gdt = put("gdt", "W0D", "G·dt", g.mul(dt));
+    let a = put("w0a", "W0D", "G·dt + P", gdt.add(p));
+    put("w0e", "W0D", "(G·dt + P)·dt (W0 exact)", a.mul(dt));
+    put(
+        "de",
+        "W0D",
+        "2·(G·dt)·dt (D exact)",
+        gdt.mul(dt).scale_pow2(1),
+    );
+    match cfg.iter {
+        IterMethod::Fdiff => {
+            put("nw", "pixel", "N + W", Sized::of(f.n).add(Sized::of(f.w)));
+            put("wd", "pixel", "W + D", Sized::of(f.w).add(Sized::of(f.d)));
+        }
+        IterMethod::Horner => {
+            let i = Sized {
+                width: cfg.counter_bits() + 1,
+                frac: 0,
+            };
+            let t = Sized::of(f.t);
+            put("te", "pixel", "i·dt (t exact)", i.mul(dt));
+            let gt = put("gt", "pixel", "G·t", g.mul(t));
+            put("ae", "pixel", "G·t + P (A exact)", gt.add(p));
+            let at = put("at", "pixel", "A·t", Sized::of(f.a).mul(t));
+            put("ne", "pixel", "A·t + Q (N exact)", at.add(Sized::of(f.q)));
+        }
+    }
+    v
+}

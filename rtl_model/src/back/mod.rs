@@ -1,0 +1,74 @@
+//! Hardware back ends: Verilog-2001 of a design point and its self-checking testbench, emitted
+//! from the same description the model runs (the register formats, the setup schedule, the
+//! intermediate sizes of [`crate::config::intermediates`], the ROM contents the model computes).
+//!
+//! This module returns text; writing it to files, and running simulators on it, belongs to the
+//! caller.
+
+mod net;
+mod readme;
+mod testbench;
+mod verilog;
+
+pub use readme::{readme, LINT_WAIVERS};
+pub use testbench::{testbench, TB_MAX_PIXELS, TB_MAX_SPANS};
+pub use verilog::{verilog, verilog_mutant, Mutation};
+
+use crate::config::{HMethod, RTL_MAX_WIDTH};
+use crate::Datapath;
+
+/// The largest `max_len` the RTL takes: the dt ROM is a case table with one entry per length.
+pub const RTL_MAX_LEN: u32 = 1 << 16;
+
+/// Why a design point has no RTL.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+pub enum RtlError {
+    #[error(
+        "h method `exact` has no hardware (an f64 square root and divide): \
+         use a hardware method, --h cheb2, --h cheb3 or --h poly:c0,c1,..."
+    )]
+    ExactH,
+    #[error(
+        "intermediate `{expr}` ({stage}) needs {width} bits, more than the RTL's limit of \
+         {RTL_MAX_WIDTH}: narrow those registers or bring their binary points closer"
+    )]
+    TooWide {
+        expr: String,
+        stage: &'static str,
+        width: u32,
+    },
+    #[error(
+        "max_len {0} is too long for the RTL: its dt ROM is a case table of max_len entries, \
+         at most {RTL_MAX_LEN}"
+    )]
+    MaxLen(u32),
+}
+
+/// Whether `dp` can be built: a hardware h method, every intermediate within the width limit,
+/// a dt ROM of reasonable size.
+pub fn check_buildable(dp: &Datapath) -> Result<(), RtlError> {
+    let cfg = dp.config();
+    if cfg.h == HMethod::Exact {
+        return Err(RtlError::ExactH);
+    }
+    if cfg.max_len > RTL_MAX_LEN {
+        return Err(RtlError::MaxLen(cfg.max_len));
+    }
+    for i in crate::config::intermediates(cfg) {
+        if i.size.width > RTL_MAX_WIDTH {
+            return Err(RtlError::TooWide {
+                expr: i.expr,
+                stage: i.stage,
+                width: i.size.width,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Lowercase hex of a SHA-256-free digest input: the canonical text of the design point (its
+/// TOML), which the golden manifest's `design_sha256` hashes. The hash itself is the caller's
+/// (this crate has no hashing dependency); the testbench takes it as a parameter.
+pub fn design_text(dp: &Datapath) -> String {
+    dp.config().to_toml_string()
+}
