@@ -31,6 +31,8 @@ pub enum Command {
     Golden(commands::golden::GoldenArgs),
     /// Print a design point (the default, or the one the flags describe) as TOML.
     Config(commands::config::ConfigArgs),
+    /// Synthesizable Verilog-2001 of a design point and its self-checking testbench.
+    Rtl(commands::rtl::RtlArgs),
 }
 
 /// Parse the arguments, run the command, report an error on one line.
@@ -54,5 +56,6 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Sweep(a) => commands::sweep::run(a),
         Command::Trace(a) => commands::trace::run(a),
         Command::Golden(a) => commands::golden::run(a),
+        Command::Rtl(a) => commands::rtl::run(a),
     }
 }

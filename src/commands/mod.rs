@@ -4,6 +4,7 @@ pub mod config;
 pub mod golden;
 pub mod paper;
 pub mod quantize;
+pub mod rtl;
 pub mod span;
 pub mod sweep;
 pub mod trace;

@@ -36,3 +36,16 @@ pub fn have(tool: &str) -> bool {
         .output()
         .is_ok_and(|o| o.status.success())
 }
+
+/// Whether an external `tool` is there for a test that needs it. Missing under `CI=true`, the
+/// test fails; elsewhere it prints a visible skip on stderr and the caller returns.
+pub fn require_tool(tool: &str, test: &str) -> bool {
+    if have(tool) {
+        return true;
+    }
+    if std::env::var("CI").is_ok_and(|v| v == "true") {
+        panic!("{test}: `{tool}` is required under CI=true and is not on the PATH");
+    }
+    eprintln!("SKIP {test}: `{tool}` is not on the PATH (CI=true makes this a failure)");
+    false
+}

@@ -1,0 +1,74 @@
+//! An RTL folder: the Verilog of a design point, its testbench, its README and the design
+//! point itself, written from `rtl_model::back`'s text.
+
+use crate::atomic_file::write_atomic;
+use crate::golden::design_sha256;
+use anyhow::{anyhow, bail, Context};
+use rtl_model::back::{self, Mutation};
+use rtl_model::Datapath;
+use std::path::{Path, PathBuf};
+
+/// The files of an RTL folder.
+pub const VERILOG: &str = "spanshade_dp.v";
+pub const TESTBENCH: &str = "tb_spanshade_dp.v";
+pub const README: &str = "README.md";
+pub const DESIGN: &str = "design.toml";
+
+/// The texts of an RTL folder (the Verilog with one fault in it, if `mutation`).
+pub fn texts(
+    dp: &Datapath,
+    mutation: Option<Mutation>,
+) -> anyhow::Result<Vec<(&'static str, String)>> {
+    let digest = design_sha256(dp.config());
+    let v = match mutation {
+        None => back::verilog(dp),
+        Some(m) => back::verilog_mutant(dp, m),
+    }
+    .map_err(|e| anyhow!("{e}"))?;
+    Ok(vec![
+        (VERILOG, v),
+        (TESTBENCH, back::testbench(dp, &digest)),
+        (README, back::readme(dp, &digest)),
+        (
+            DESIGN,
+            format!(
+                "# The design point of this RTL (load with --config {DESIGN}).\n{}",
+                dp.config().to_toml_string()
+            ),
+        ),
+    ])
+}
+
+/// Write the RTL folder of `dp` into `dir` (created if needed). A folder that holds other
+/// entries is refused unless `force` (then the four files are replaced, nothing else touched).
+/// `flag` names the option the folder came from, for errors.
+pub fn write_rtl(
+    dir: &Path,
+    dp: &Datapath,
+    force: bool,
+    flag: &str,
+) -> anyhow::Result<Vec<PathBuf>> {
+    let files = texts(dp, None)?;
+    if dir.exists() {
+        if !dir.is_dir() {
+            bail!("{flag} {}: exists and is not a folder", dir.display());
+        }
+        let mut entries = std::fs::read_dir(dir)
+            .with_context(|| format!("{flag} {}: cannot read the folder", dir.display()))?;
+        if entries.next().is_some() && !force {
+            bail!(
+                "{flag} {}: the folder is not empty (pass --force to replace the RTL files in it)",
+                dir.display()
+            );
+        }
+    }
+    std::fs::create_dir_all(dir)
+        .with_context(|| format!("{flag} {}: cannot create", dir.display()))?;
+    let mut written = Vec::new();
+    for (name, text) in files {
+        let path = dir.join(name);
+        write_atomic(&path, text.as_bytes(), flag)?;
+        written.push(path);
+    }
+    Ok(written)
+}

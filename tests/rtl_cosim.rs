@@ -1,0 +1,168 @@
+//! The generated RTL against the committed golden sets in Icarus Verilog (every word, every
+//! cycle, every overflow flag), Verilator's lint, and the testbench's refusal of a set of
+//! another design point.
+
+mod common;
+use common::*;
+use rtl_model::Datapath;
+use spanshade::golden::read_manifest;
+use spanshade::toolchain;
+use std::path::{Path, PathBuf};
+
+fn sets() -> Vec<PathBuf> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden");
+    let mut v: Vec<PathBuf> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.join("manifest.toml").exists())
+        .collect();
+    v.sort();
+    v
+}
+
+fn datapath(set: &Path) -> Datapath {
+    Datapath::new(read_manifest(set).unwrap().design).unwrap()
+}
+
+/// Write the RTL of `dp` (or `None` if it has no hardware) and compile it with its testbench.
+fn build(dp: &Datapath, dir: &Path) -> Option<PathBuf> {
+    let files = spanshade::rtl::texts(dp, None).ok()?;
+    let mut sources = Vec::new();
+    for (name, text) in files {
+        std::fs::write(dir.join(name), text).unwrap();
+        if name.ends_with(".v") {
+            sources.push(dir.join(name));
+        }
+    }
+    let sim = dir.join("sim");
+    toolchain::icarus_compile(&sources, &sim).unwrap();
+    Some(sim)
+}
+
+#[test]
+fn every_committed_set_passes_the_generated_rtl_in_icarus() {
+    if !require_tool(
+        "iverilog",
+        "every_committed_set_passes_the_generated_rtl_in_icarus",
+    ) {
+        return;
+    }
+    let sets = sets();
+    assert!(sets.len() >= 6);
+    let results: Vec<(PathBuf, Option<toolchain::Verdict>)> = std::thread::scope(|s| {
+        let handles: Vec<_> = sets
+            .iter()
+            .map(|set| {
+                s.spawn(move || {
+                    let tmp = tempfile::tempdir().unwrap();
+                    let v = build(&datapath(set), tmp.path())
+                        .map(|sim| toolchain::icarus_run(&sim, set).unwrap());
+                    (set.clone(), v)
+                })
+            })
+            .collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    });
+    let mut simulated = 0;
+    for (set, v) in results {
+        let m = read_manifest(&set).unwrap();
+        match v {
+            None => {
+                // exact h has no hardware: the one set the RTL cannot take, and says why
+                assert_eq!(
+                    m.design.h,
+                    rtl_model::config::HMethod::Exact,
+                    "{}",
+                    set.display()
+                );
+                let e = spanshade::rtl::texts(&datapath(&set), None).unwrap_err();
+                assert!(e.to_string().contains("cheb2"), "{e}");
+            }
+            Some(v) => {
+                simulated += 1;
+                assert!(v.pass, "{}:\n{}", set.display(), v.log);
+                // every file compared, every word of N
+                let n = format!("n.hex: {} compared, 0 mismatched", 3 * m.pixels);
+                assert!(
+                    v.log.contains(&n),
+                    "{}: {n} not in\n{}",
+                    set.display(),
+                    v.log
+                );
+                for f in [
+                    "accept", "pix0", "ovf", "r", "h", "dt", "g", "p", "q", "w0", "d",
+                ] {
+                    let want = format!("{f}.hex: ");
+                    let line = v.log.lines().find(|l| l.starts_with(&want)).unwrap();
+                    assert!(
+                        line.ends_with(" 0 mismatched") && !line.contains(": 0 compared"),
+                        "{line}"
+                    );
+                }
+            }
+        }
+    }
+    assert!(simulated >= 5);
+}
+
+#[test]
+fn a_set_of_another_design_point_fails_naming_both_digests() {
+    if !require_tool(
+        "iverilog",
+        "a_set_of_another_design_point_fails_naming_both_digests",
+    ) {
+        return;
+    }
+    let sets = sets();
+    let default = sets.iter().find(|s| s.ends_with("default")).unwrap();
+    let other = sets.iter().find(|s| s.ends_with("narrow_sat")).unwrap();
+    let tmp = tempfile::tempdir().unwrap();
+    let sim = build(&datapath(default), tmp.path()).unwrap();
+    let v = toolchain::icarus_run(&sim, other).unwrap();
+    assert!(!v.pass);
+    let digest = std::fs::read_to_string(other.join("digest.hex")).unwrap();
+    assert!(
+        v.log.contains("another design point") && v.log.contains(digest.trim()),
+        "{}",
+        v.log
+    );
+    // a folder that is no set at all
+    let v = toolchain::icarus_run(&sim, tmp.path()).unwrap();
+    assert!(!v.pass && v.log.contains("cannot open"), "{}", v.log);
+}
+
+#[test]
+fn verilator_lint_is_clean_but_for_the_readme_waivers() {
+    if !require_tool(
+        "verilator",
+        "verilator_lint_is_clean_but_for_the_readme_waivers",
+    ) {
+        return;
+    }
+    let waived: Vec<&str> = rtl_model::back::LINT_WAIVERS
+        .iter()
+        .map(|(w, _)| *w)
+        .collect();
+    for set in sets() {
+        let dp = datapath(&set);
+        let Ok(v) = rtl_model::back::verilog(&dp) else {
+            continue;
+        };
+        let tmp = tempfile::tempdir().unwrap();
+        let file = tmp.path().join("spanshade_dp.v");
+        std::fs::write(&file, v).unwrap();
+        let issues = toolchain::verilator_lint(&file, &waived).unwrap();
+        assert!(issues.is_empty(), "{}: {issues:#?}", set.display());
+        // the waiver is needed, and the README says why
+        let all = toolchain::verilator_lint(&file, &[]).unwrap();
+        assert!(
+            all.iter()
+                .all(|l| waived.iter().any(|w| l.contains(w)) || l.contains("Exiting")),
+            "{all:#?}"
+        );
+        let readme = rtl_model::back::readme(&dp, "x");
+        for w in &waived {
+            assert!(readme.contains(w));
+        }
+    }
+}
