@@ -1,0 +1,167 @@
+//! Property: for random valid design points (formats, rounding, overflow, h, iteration, maximum
+//! length), the generated RTL passes Icarus on a golden set of its own. At least 20 points per
+//! run, drawn from a seed printed on stderr (`SPANSHADE_RTL_SEED=N` reproduces a run).
+
+mod common;
+use common::*;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use rtl_model::config::{DatapathConfig, Formats, HMethod, IterMethod, RegId};
+use rtl_model::fixed_point::{Format, OverflowMode, Rounding};
+use rtl_model::Datapath;
+use spanshade::golden::{write_set, GoldenParams};
+use spanshade::toolchain;
+
+const POINTS: usize = 20;
+
+/// A random design point the RTL can build.
+fn design(rng: &mut ChaCha8Rng) -> Datapath {
+    loop {
+        let max_len = *[1u32, 2, 3, 5, 17, 33, 64]
+            .get(rng.gen_range(0..7))
+            .unwrap();
+        let frac = rng.gen_range(3..=18);
+        let gw = rng.gen_bool(0.5).then(|| rng.gen_range(0..=4));
+        let gd = rng.gen_bool(0.5).then(|| rng.gen_range(0..=8));
+        let Ok(mut formats) = Formats::from_frac(frac, gw, gd, max_len) else {
+            continue;
+        };
+        // a few registers off the --frac rule: narrower, wider, other binary points
+        for _ in 0..rng.gen_range(0..=3) {
+            let r = RegId::ALL[rng.gen_range(0..RegId::ALL.len())];
+            let f = formats.get(r);
+            let w = (f.width() as i32 + rng.gen_range(-3..=2)).clamp(2, 64) as u32;
+            let fr = f.frac() + rng.gen_range(-2..=2);
+            let signed = if rng.gen_bool(0.15) {
+                !f.is_signed()
+            } else {
+                f.is_signed()
+            };
+            if let Ok(nf) = Format::new(signed, w, fr) {
+                formats.set(r, nf);
+            }
+        }
+        let h = match rng.gen_range(0..3) {
+            0 => HMethod::Cheb2,
+            1 => HMethod::Cheb3,
+            _ => HMethod::Poly(
+                (0..rng.gen_range(2..=4))
+                    .map(|_| rng.gen_range(-1.2..1.2))
+                    .collect(),
+            ),
+        };
+        let cfg = DatapathConfig {
+            max_len,
+            h,
+            iter: IterMethod::ALL[rng.gen_range(0..2)],
+            rounding: Rounding::ALL[rng.gen_range(0..3)],
+            overflow: OverflowMode::ALL[rng.gen_range(0..2)],
+            formats,
+        };
+        let Ok(dp) = Datapath::new(cfg) else {
+            continue;
+        };
+        if rtl_model::back::check_buildable(&dp).is_ok() {
+            return dp;
+        }
+    }
+}
+
+#[test]
+fn random_design_points_pass_their_own_golden_sets_in_icarus() {
+    if !require_tool(
+        "iverilog",
+        "random_design_points_pass_their_own_golden_sets_in_icarus",
+    ) {
+        return;
+    }
+    let seed: u64 = std::env::var("SPANSHADE_RTL_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or_else(|| {
+            std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .unwrap()
+                .as_nanos() as u64
+        });
+    eprintln!("rtl property seed {seed} (SPANSHADE_RTL_SEED={seed} reproduces this run)");
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let points: Vec<(Datapath, u64)> = (0..POINTS)
+        .map(|_| (design(&mut rng), rng.gen_range(0..1u64 << 62)))
+        .collect();
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let failures = std::sync::Mutex::new(Vec::new());
+    let overflowed = std::sync::atomic::AtomicUsize::new(0);
+    let lint = have("verilator");
+    std::thread::scope(|s| {
+        for _ in 0..2 {
+            s.spawn(|| loop {
+                let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                let Some((dp, wseed)) = points.get(k) else {
+                    break;
+                };
+                match one_point(dp, *wseed, lint) {
+                    Ok(true) => {
+                        overflowed.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                    }
+                    Ok(false) => {}
+                    Err(e) => {
+                        failures.lock().unwrap().push(format!(
+                            "point {k} (seed {seed}):\n{}\n{e}",
+                            dp.config().to_toml_string()
+                        ));
+                    }
+                }
+            });
+        }
+    });
+    let failures = failures.into_inner().unwrap();
+    assert!(failures.is_empty(), "{}", failures.join("\n\n"));
+    // the draw reaches the overflow logic, not only the clean path
+    let o = overflowed.into_inner();
+    eprintln!("{o} of {POINTS} points overflowed some register");
+    assert!(
+        o >= 2,
+        "only {o} of {POINTS} points overflowed (seed {seed})"
+    );
+}
+
+/// PASS or the log; Ok(true) when some span of the set overflowed a register.
+fn one_point(dp: &Datapath, seed: u64, lint: bool) -> Result<bool, String> {
+    let tmp = tempfile::tempdir().unwrap();
+    let set = tmp.path().join("set");
+    let params = GoldenParams {
+        seed,
+        spans: 24,
+        max_angle: 120.0,
+        max_len: 20,
+        command: "rtl_property".into(),
+    };
+    write_set(&set, dp, &params).map_err(|e| format!("golden: {e:#}"))?;
+    let mut sources = Vec::new();
+    for (name, text) in spanshade::rtl::texts(dp, None).map_err(|e| e.to_string())? {
+        if name.ends_with(".v") {
+            std::fs::write(tmp.path().join(name), text).unwrap();
+            sources.push(tmp.path().join(name));
+        }
+    }
+    if lint {
+        let waived: Vec<&str> = rtl_model::back::LINT_WAIVERS
+            .iter()
+            .map(|(w, _)| *w)
+            .collect();
+        let issues =
+            toolchain::verilator_lint(&sources[0], &waived).map_err(|e| format!("{e:#}"))?;
+        if !issues.is_empty() {
+            return Err(format!("verilator: {issues:#?}"));
+        }
+    }
+    let sim = tmp.path().join("sim");
+    toolchain::icarus_compile(&sources, &sim).map_err(|e| format!("{e:#}"))?;
+    let v = toolchain::icarus_run(&sim, &set).map_err(|e| format!("{e:#}"))?;
+    if !v.pass {
+        return Err(v.log);
+    }
+    let flags = std::fs::read_to_string(set.join("ovf.hex")).unwrap();
+    Ok(flags.lines().any(|l| l.bytes().any(|b| b != b'0')))
+}
