@@ -72,3 +72,59 @@ pub fn check_buildable(dp: &Datapath) -> Result<(), RtlError> {
 pub fn design_text(dp: &Datapath) -> String {
     dp.config().to_toml_string()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::intermediates;
+    use crate::DatapathConfig;
+
+    /// Every intermediate of the widths table is a wire of exactly that width in the RTL.
+    #[test]
+    fn the_rtl_sizes_every_intermediate_by_the_widths_table() {
+        for (h, iter) in [
+            ("cheb2", "fdiff"),
+            ("cheb3", "horner"),
+            ("poly:0.7,-0.3", "fdiff"),
+        ] {
+            let cfg = DatapathConfig {
+                h: h.parse().unwrap(),
+                iter: iter.parse().unwrap(),
+                ..DatapathConfig::default()
+            };
+            let dp = Datapath::new(cfg.clone()).unwrap();
+            let v = verilog(&dp).unwrap();
+            let table = intermediates(&cfg);
+            assert!(table.len() >= 14);
+            for i in table {
+                let decl = |n: &str| format!("wire signed [{}:0] {n} = ", i.size.width - 1);
+                let found = v.contains(&decl(&i.key)) || v.contains(&decl(&format!("{}_x", i.key)));
+                assert!(
+                    found,
+                    "{h} {iter}: no {}-bit wire {} ({})",
+                    i.size.width, i.key, i.expr
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn exact_h_and_huge_roms_are_refused_by_name() {
+        let dp = Datapath::new(DatapathConfig {
+            h: crate::config::HMethod::Exact,
+            ..DatapathConfig::default()
+        })
+        .unwrap();
+        let e = verilog(&dp).unwrap_err().to_string();
+        assert!(
+            e.contains("exact") && e.contains("cheb2") && e.contains("cheb3"),
+            "{e}"
+        );
+        let dp = Datapath::new(DatapathConfig {
+            max_len: RTL_MAX_LEN + 1,
+            ..DatapathConfig::default()
+        })
+        .unwrap();
+        assert_eq!(verilog(&dp), Err(RtlError::MaxLen(RTL_MAX_LEN + 1)));
+    }
+}

@@ -196,12 +196,80 @@ impl<'a> Simulator<'a> {
             if self.regs.out_valid {
                 sum.pixels += 1;
             }
-            let idle = !self.regs.busy && !self.regs.shadow_full && self.regs.step == 0;
+            let idle = !self.regs.unit_busy();
             if spans.peek().is_none() && idle && sum.spans_done == accepted {
                 return sum;
             }
         }
         sum.truncated = true;
         sum
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::DatapathConfig;
+
+    /// The documented timing: p0(s) = max(e(s) + L + 1, p0(s-1) + len(s-1)); in_ready low at a
+    /// reset edge; busy low one edge after the last pixel.
+    #[test]
+    fn pixel_zero_follows_the_later_of_setup_and_the_previous_span() {
+        for h in ["cheb2", "cheb3"] {
+            let cfg = DatapathConfig {
+                h: h.parse().unwrap(),
+                ..DatapathConfig::default()
+            };
+            let dp = Datapath::new(cfg).unwrap();
+            let l = dp.setup_latency() as u64;
+            let lens = [1u32, 1, 2, 9, 3, 1, 20, 7, 8, 2, 40, 1];
+            let spans: Vec<SpanInput> = lens
+                .iter()
+                .map(|&n| {
+                    dp.span_from_f64([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], n as u64)
+                        .unwrap()
+                })
+                .collect();
+            let (mut acc, mut p0, mut last, mut busy_after) = (vec![], vec![], vec![], vec![]);
+            let mut sim = Simulator::new(&dp);
+            let out = sim.step(
+                &Inputs {
+                    rst: true,
+                    in_valid: true,
+                    span: spans[0],
+                },
+                &mut NoObserver,
+            );
+            assert!(!out.in_ready && !out.accepted && !sim.regs().unit_busy());
+            let mut obs = |v: &CycleView<'_>| {
+                if v.outputs.accepted {
+                    acc.push(v.cycle);
+                }
+                if v.regs.out_valid && v.regs.iter.i == 0 {
+                    p0.push(v.cycle);
+                }
+                if v.regs.out_valid && v.regs.iter.i + 1 == v.regs.iter.len {
+                    last.push(v.cycle);
+                }
+                busy_after.push((v.cycle, v.regs.unit_busy()));
+            };
+            let sum = sim.run_stream(spans.iter().copied(), 10_000, &mut obs);
+            assert!(!sum.truncated);
+            assert_eq!(acc.len(), lens.len());
+            for s in 0..lens.len() {
+                let ready = acc[s] + l + 1;
+                let want = if s == 0 {
+                    ready
+                } else {
+                    ready.max(p0[s - 1] + lens[s - 1] as u64)
+                };
+                assert_eq!(p0[s], want, "{h} span {s}");
+                assert_eq!(last[s], p0[s] + lens[s] as u64 - 1);
+            }
+            // the run's edges start again at 0 with its own reset; busy falls after the last pixel
+            let end = *last.last().unwrap();
+            let busy = |c: u64| busy_after.iter().find(|(x, _)| *x == c).unwrap().1;
+            assert!(busy(end) && !busy(end + 1));
+        }
     }
 }

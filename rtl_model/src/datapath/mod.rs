@@ -26,7 +26,8 @@
 //!    cheb3: 3). For `exact` h, one step: `h = q_h(1/sqrt(2(1 + r)))` where the ideal value is
 //!    evaluated in IEEE-754 double precision from r's exact value (two correctly rounded
 //!    operations, so the result is the same on every platform) and then rounded into `h` by the
-//!    rounding mode; where `1 + r <= 0` the ideal value is infinite: `h` takes its format's
+//!    rounding mode (a software reference with no hardware: `crate::back` refuses it); where
+//!    `1 + r <= 0` the ideal value is infinite: `h` takes its format's
 //!    largest value under either overflow mode, and the overflow is counted.
 //! 3. **G**: `G = q_G((2 - 4h)·S)` (2 - 4h is exact: a shift and a subtraction).
 //! 4. **P, Q**: `P = q_P((Np - Nl) - G)`; `Q = q_Q(Nl)`.
@@ -48,13 +49,52 @@
 //!
 //! `out_valid` is high in every cycle N holds a pixel. A span of length 1 emits `q_N(Nl)`.
 //!
-//! # Timing
-//! Setup takes `L = 4 + (h steps)` clocks: 5 for `exact`, 6 for `cheb2`, 7 for `cheb3`. A span
-//! accepted at edge `e` has its pixel 0 in N after edge `e + L + 1` and pixel i after
-//! `e + L + 1 + i`. `in_ready` is high when the setup stage is idle and its bank is empty or is
-//! being loaded on this edge. Spans of length `len > L` therefore stream back to back at one
-//! pixel per clock; a shorter span leaves `L + 1 - len` idle cycles after it.
+//! # Reset
+//! `rst` is synchronous and active high: an edge with `rst` high clears **every** register to
+//! 0 — the setup registers (Nl, Np, len, r, h, S, dt, G, P, Q, W0, D and their overflow flags),
+//! the step counter (0: setup idle), the shadow-bank-full flag, the iteration registers (the
+//! active bank, W, D, N, the pixel counter, the busy flag and the overflow flags). During a
+//! cycle with `rst` high, `in_ready` is low (no span is taken at a reset edge). After the
+//! reset edge `out_valid` is low and `in_ready` is high: the unit is empty.
 //!
+//! # Timing
+//! Setup takes `L = 4 + (h steps)` clocks: 5 for `exact`, 6 for `cheb2`, 7 for `cheb3`. Setup
+//! step k of a span accepted at edge `e` runs at edge `e + k`; after edge `e + L` the shadow
+//! bank is full. The bank is loaded into the iteration stage on the first edge at which the
+//! iteration stage is empty or holds its span's **last** pixel, so pixel 0 of span s is in N
+//! after edge
+//!
+//! `p0(s) = max(e(s) + L + 1, p0(s-1) + len(s-1))`
+//!
+//! (one edge after the previous span's last pixel, `p0(s-1) + len(s-1) - 1`), and pixel i
+//! after edge `p0(s) + i`. `in_ready` is high exactly when `rst` is low, the setup stage is idle
+//! (step 0) and its bank is empty or is being loaded on this edge. Spans of length `len > L`
+//! therefore stream back to back at one pixel per clock; a shorter span leaves idle cycles.
+//! Golden sets record `e(s)` and `p0(s)` for every span, fed with `in_valid` held high while
+//! spans remain (edge 0 is the reset).
+//!
+//! # Outputs
+//! * `out_valid`: N holds a pixel (the iteration stage is busy). `out_first`: it is pixel 0;
+//!   `out_last`: it is pixel `len - 1` (both may be high for a span of length 1).
+//! * `busy`: a span is anywhere in the unit — setup running (step ≠ 0), the shadow bank full,
+//!   or the iteration stage busy ([`Regs::unit_busy`]). Low after the reset edge and one edge
+//!   after the last pixel of the last span.
+//! * `ovf`: one sticky flag per register, bit k for register `RegId::ALL[k]` (in, r, h, coef,
+//!   S, G, P, Q, dt, W, D, N, t, A). The setup stage's flags are cleared when it accepts a span
+//!   and set by every quantization of its steps that overflows (`coef` at the first h step if
+//!   a coefficient overflowed, `dt` when the ROM entry did); when the bank is loaded, the
+//!   output flags **are replaced** by the span's setup flags ORed with pixel 0's, then collect
+//!   every pixel's overflows. With `out_last` they are the span's complete flags
+//!   ([`SpanOverflow`] with counts reduced to flags; `in` is never set inside the unit, whose
+//!   inputs are raw words).
+//!
+//! # Widths
+//! Every exact intermediate above is a signed word whose width and binary point follow from
+//! the register formats alone (a product of a- and b-bit words takes a + b bits, a sum one bit
+//! more than its wider aligned operand; an unsigned register enters with a zero sign bit):
+//! [`crate::config::intermediates`] lists them, `spanshade config --widths` prints them, and the
+//! RTL of [`crate::back`] sizes its wires by them.
+
 //! # Drivers
 //! [`Simulator`] is the cycle driver: the pure next-state function [`next_state`] from the
 //! registers and inputs to the next registers, committed at each edge, with an [`Observer`] that

@@ -80,3 +80,10 @@ pub struct Regs {
     /// Sequence number the next accepted span gets.
     pub next_span: u64,
 }
+
+impl Regs {
+    /// The `busy` output: a span is in the setup stage, the shadow bank or the iteration stage.
+    pub fn unit_busy(&self) -> bool {
+        self.step != 0 || self.shadow_full || self.busy
+    }
+}
