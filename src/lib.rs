@@ -3,18 +3,19 @@
 //! The cycle-level datapath and the fixed-point arithmetic live in the `rtl_model` crate; this
 //! crate holds the float references, the workloads, the sweep, the tracer and the CLI.
 
-pub mod atomic_file;
 pub mod cli;
 pub mod commands;
 pub mod design;
 pub mod error;
 pub mod golden;
 pub mod metrics;
+pub mod optimize;
 pub mod output;
 pub mod paper;
 pub mod progress;
 pub mod reference;
 pub mod rtl;
+pub mod span_report;
 pub mod speed;
 pub mod sweep;
 pub mod toolchain;

@@ -159,7 +159,7 @@ fn golden_check_compares_the_timing_and_the_flags() {
     std::fs::write(&m, text.replace(digest.trim(), &"0".repeat(64))).unwrap();
     assert_fails_naming(
         &["golden", "--check", dir.path().to_str().unwrap()],
-        2,
+        1,
         "design_sha256",
     );
 }

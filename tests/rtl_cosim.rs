@@ -41,10 +41,7 @@ fn build(dp: &Datapath, dir: &Path) -> Option<PathBuf> {
 
 #[test]
 fn every_committed_set_passes_the_generated_rtl_in_icarus() {
-    if !require_tool(
-        "iverilog",
-        "every_committed_set_passes_the_generated_rtl_in_icarus",
-    ) {
+    if !require_tools(&["iverilog"]) {
         return;
     }
     let sets = sets();
@@ -107,10 +104,7 @@ fn every_committed_set_passes_the_generated_rtl_in_icarus() {
 
 #[test]
 fn a_set_of_another_design_point_fails_naming_both_digests() {
-    if !require_tool(
-        "iverilog",
-        "a_set_of_another_design_point_fails_naming_both_digests",
-    ) {
+    if !require_tools(&["iverilog"]) {
         return;
     }
     let sets = sets();
@@ -133,10 +127,7 @@ fn a_set_of_another_design_point_fails_naming_both_digests() {
 
 #[test]
 fn verilator_lint_is_clean_but_for_the_readme_waivers() {
-    if !require_tool(
-        "verilator",
-        "verilator_lint_is_clean_but_for_the_readme_waivers",
-    ) {
+    if !require_tools(&["verilator"]) {
         return;
     }
     let waived: Vec<&str> = rtl_model::back::LINT_WAIVERS

@@ -45,7 +45,7 @@ fn mismatched(log: &str, file: &str) -> bool {
 
 #[test]
 fn every_mutation_fails_the_testbench() {
-    if !require_tool("iverilog", "every_mutation_fails_the_testbench") {
+    if !require_tools(&["iverilog"]) {
         return;
     }
     let cases = [

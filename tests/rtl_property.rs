@@ -69,10 +69,7 @@ fn design(rng: &mut ChaCha8Rng) -> Datapath {
 
 #[test]
 fn random_design_points_pass_their_own_golden_sets_in_icarus() {
-    if !require_tool(
-        "iverilog",
-        "random_design_points_pass_their_own_golden_sets_in_icarus",
-    ) {
+    if !require_tools(&["iverilog"]) {
         return;
     }
     let seed: u64 = std::env::var("SPANSHADE_RTL_SEED")
@@ -84,7 +81,9 @@ fn random_design_points_pass_their_own_golden_sets_in_icarus() {
                 .unwrap()
                 .as_nanos() as u64
         });
-    eprintln!("rtl property seed {seed} (SPANSHADE_RTL_SEED={seed} reproduces this run)");
+    spanshade::output::stdout::note(&format!(
+        "rtl property seed {seed} (SPANSHADE_RTL_SEED={seed} reproduces this run)"
+    ));
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let points: Vec<(Datapath, u64)> = (0..POINTS)
         .map(|_| (design(&mut rng), rng.gen_range(0..1u64 << 62)))
@@ -119,7 +118,7 @@ fn random_design_points_pass_their_own_golden_sets_in_icarus() {
     assert!(failures.is_empty(), "{}", failures.join("\n\n"));
     // the draw reaches the overflow logic, not only the clean path
     let o = overflowed.into_inner();
-    eprintln!("{o} of {POINTS} points overflowed some register");
+    spanshade::output::stdout::note(&format!("{o} of {POINTS} points overflowed some register"));
     assert!(
         o >= 2,
         "only {o} of {POINTS} points overflowed (seed {seed})"

@@ -22,11 +22,11 @@ pub fn run(a: RtlArgs) -> anyhow::Result<()> {
     let cfg = a.design.resolve()?;
     let dp = Datapath::new(cfg).map_err(|e| anyhow!("design point: {e}"))?;
     let files = crate::rtl::write_rtl(&a.out, &dp, a.force, "--out")?;
-    eprintln!(
+    crate::output::stdout::note(&format!(
         "{}: {} files; run: iverilog -g2001 -o sim {}/*.v && vvp -n sim +golden=SET",
         a.out.display(),
         files.len(),
         a.out.display()
-    );
+    ));
     Ok(())
 }

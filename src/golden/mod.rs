@@ -18,4 +18,4 @@ pub use files::{FileEntry, Manifest, Signal, SIGNALS};
 pub use rom::Rom;
 pub use spans::golden_spans;
 pub use timing::{design_sha256, flag_word, run_timing, Timing, TIMING_FILES};
-pub use write::{write_set, GoldenParams};
+pub use write::{write_set, write_set_as, GoldenParams};

@@ -166,13 +166,23 @@ pub fn check_timing(
     spans: &[SpanInput],
     report: &mut CheckReport,
 ) -> anyhow::Result<()> {
+    // a manifest edited by hand (its design point or its digest) is a difference, like a word
     let want = design_sha256(dp.config());
     if m.design_sha256 != want {
-        bail!(
-            "{}: the manifest's design_sha256 {} is not the digest of its design point ({want})",
-            dir.display(),
-            m.design_sha256
+        report.mismatches += 1;
+        report.first.insert(
+            0,
+            Mismatch {
+                file: "manifest.toml".into(),
+                line: 0,
+                span: 0,
+                pixel: None,
+                register: "design_sha256 (not the digest of its design point)".into(),
+                expected: m.design_sha256.clone(),
+                actual: want,
+            },
         );
+        report.first.truncate(10);
     }
     let t = run_timing(dp, spans)?;
     let cfg = dp.config();

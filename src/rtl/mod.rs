@@ -1,8 +1,8 @@
 //! An RTL folder: the Verilog of a design point, its testbench, its README and the design
 //! point itself, written from `rtl_model::back`'s text.
 
-use crate::atomic_file::write_atomic;
 use crate::golden::design_sha256;
+use crate::output::file::{create_dir_all, write_file};
 use anyhow::{anyhow, bail, Context};
 use rtl_model::back::{self, Mutation};
 use rtl_model::Datapath;
@@ -62,12 +62,11 @@ pub fn write_rtl(
             );
         }
     }
-    std::fs::create_dir_all(dir)
-        .with_context(|| format!("{flag} {}: cannot create", dir.display()))?;
+    create_dir_all(dir, flag)?;
     let mut written = Vec::new();
     for (name, text) in files {
         let path = dir.join(name);
-        write_atomic(&path, text.as_bytes(), flag)?;
+        write_file(&path, flag, text.as_bytes())?;
         written.push(path);
     }
     Ok(written)

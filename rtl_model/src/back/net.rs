@@ -113,7 +113,7 @@ impl Nets {
 
     /// Exact `a + b` (or `a - b`), one bit wider than the wider aligned operand.
     pub fn add(&mut self, name: &str, a: &Net, b: &Net, subtract: bool, why: &str) -> Net {
-        let size = a.size.add(b.size);
+        let size = a.size.plus(b.size);
         let ea = self.extend(a, size.width, (size.frac - a.size.frac) as u32);
         let eb = self.extend(b, size.width, (size.frac - b.size.frac) as u32);
         let op = if subtract { '-' } else { '+' };
@@ -131,7 +131,7 @@ impl Nets {
 
     /// Exact `a · b`.
     pub fn mul(&mut self, name: &str, a: &Net, b: &Net, why: &str) -> Net {
-        let size = a.size.mul(b.size);
+        let size = a.size.times(b.size);
         let ea = self.extend(a, size.width, 0);
         let eb = self.extend(b, size.width, 0);
         self.declare(

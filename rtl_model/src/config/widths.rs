@@ -4,7 +4,7 @@
 //! a product needs the sum of its operands' magnitude bits, a sum one bit more than its larger
 //! aligned operand.
 
-use super::{ConfigError, DatapathConfig, IterMethod};
+use super::{ConfigError, DatapathConfig, IterMethod, RegId};
 use crate::fixed_point::Format;
 
 #[derive(Clone, Copy)]
@@ -51,14 +51,14 @@ fn fits(op: &'static str, b: Bits) -> Result<Bits, ConfigError> {
 pub fn check(cfg: &DatapathConfig) -> Result<(), ConfigError> {
     let f = &cfg.formats;
     let (inp, r, h, coef, s, g, p, dt) = (
-        of(f.input),
-        of(f.r),
-        of(f.h),
-        of(f.coef),
-        of(f.s),
-        of(f.g),
-        of(f.p),
-        of(f.dt),
+        of(f[RegId::In]),
+        of(f[RegId::R]),
+        of(f[RegId::H]),
+        of(f[RegId::Coef]),
+        of(f[RegId::S]),
+        of(f[RegId::G]),
+        of(f[RegId::P]),
+        of(f[RegId::Dt]),
     );
     let prod = fits("r = Nl·Np", mul(inp, inp))?;
     fits("r = Nl·Np", add(add(prod, prod), prod))?;
@@ -79,8 +79,8 @@ pub fn check(cfg: &DatapathConfig) -> Result<(), ConfigError> {
     fits("D = 2·G·dt·dt", mul(gdt, dt))?;
     match cfg.iter {
         IterMethod::Fdiff => {
-            fits("N + W", add(of(f.n), of(f.w)))?;
-            fits("W + D", add(of(f.w), of(f.d)))?;
+            fits("N + W", add(of(f[RegId::N]), of(f[RegId::W])))?;
+            fits("W + D", add(of(f[RegId::W]), of(f[RegId::D])))?;
         }
         IterMethod::Horner => {
             let counter = Bits {
@@ -88,8 +88,11 @@ pub fn check(cfg: &DatapathConfig) -> Result<(), ConfigError> {
                 frac: 0,
             };
             fits("t = i·dt", mul(counter, dt))?;
-            fits("A = G·t + P", add(mul(g, of(f.t)), p))?;
-            fits("N = A·t + Q", add(mul(of(f.a), of(f.t)), of(f.q)))?;
+            fits("A = G·t + P", add(mul(g, of(f[RegId::T])), p))?;
+            fits(
+                "N = A·t + Q",
+                add(mul(of(f[RegId::A]), of(f[RegId::T])), of(f[RegId::Q])),
+            )?;
         }
     }
     Ok(())
@@ -123,7 +126,7 @@ impl Sized {
             frac,
         }
     }
-    pub fn mul(self, b: Sized) -> Sized {
+    pub fn times(self, b: Sized) -> Sized {
         Sized {
             width: self.width + b.width,
             frac: self.frac + b.frac,
@@ -139,7 +142,7 @@ impl Sized {
         )
     }
     /// A sum or a difference.
-    pub fn add(self, b: Sized) -> Sized {
+    pub fn plus(self, b: Sized) -> Sized {
         let (wa, wb, f) = self.aligned(b);
         Sized {
             width: wa.max(wb) + 1,
@@ -186,24 +189,24 @@ pub fn intermediates(cfg: &DatapathConfig) -> Vec<Intermediate> {
         size
     };
     let (inp, r, h, coef, s, g, p, dt) = (
-        Sized::of(f.input),
-        Sized::of(f.r),
-        Sized::of(f.h),
-        Sized::of(f.coef),
-        Sized::of(f.s),
-        Sized::of(f.g),
-        Sized::of(f.p),
-        Sized::of(f.dt),
+        Sized::of(f[RegId::In]),
+        Sized::of(f[RegId::R]),
+        Sized::of(f[RegId::H]),
+        Sized::of(f[RegId::Coef]),
+        Sized::of(f[RegId::S]),
+        Sized::of(f[RegId::G]),
+        Sized::of(f[RegId::P]),
+        Sized::of(f[RegId::Dt]),
     );
-    let prod = put("rp", "prep", "Nl.c·Np.c (each component)", inp.mul(inp));
-    let two = put("rs2", "prep", "Nl.x·Np.x + Nl.y·Np.y", prod.add(prod));
+    let prod = put("rp", "prep", "Nl.c·Np.c (each component)", inp.times(inp));
+    let two = put("rs2", "prep", "Nl.x·Np.x + Nl.y·Np.y", prod.plus(prod));
     put(
         "rs3",
         "prep",
         "r exact: the whole dot product",
-        two.add(prod),
+        two.plus(prod),
     );
-    put("se", "prep", "Nl + Np (S exact)", inp.add(inp));
+    put("se", "prep", "Nl + Np (S exact)", inp.plus(inp));
     if let Some(c) = cfg.h.coefficients() {
         let n = c.len() - 1;
         for j in 0..n {
@@ -213,13 +216,13 @@ pub fn intermediates(cfg: &DatapathConfig) -> Vec<Intermediate> {
                 &format!("hm{j}"),
                 "h",
                 &format!("h step {}: {what}", j + 1),
-                acc.mul(r),
+                acc.times(r),
             );
             put(
                 &format!("hs{j}"),
                 "h",
                 &format!("h step {}: {what} + c_{} (h exact)", j + 1, n - 1 - j),
-                m.add(coef),
+                m.plus(coef),
             );
         }
     }
@@ -227,36 +230,51 @@ pub fn intermediates(cfg: &DatapathConfig) -> Vec<Intermediate> {
         "k2",
         "G",
         "2 - 4h",
-        Sized::constant(2, 0).add(h.scale_pow2(2)),
+        Sized::constant(2, 0).plus(h.scale_pow2(2)),
     );
-    put("ge", "G", "(2 - 4h)·S (G exact)", k.mul(s));
-    let diff = put("pd", "PQ", "Np - Nl", inp.add(inp));
-    put("pe", "PQ", "(Np - Nl) - G (P exact)", diff.add(g));
-    let gdt = put("gdt", "W0D", "G·dt", g.mul(dt));
-    let a = put("w0a", "W0D", "G·dt + P", gdt.add(p));
-    put("w0e", "W0D", "(G·dt + P)·dt (W0 exact)", a.mul(dt));
+    put("ge", "G", "(2 - 4h)·S (G exact)", k.times(s));
+    let diff = put("pd", "PQ", "Np - Nl", inp.plus(inp));
+    put("pe", "PQ", "(Np - Nl) - G (P exact)", diff.plus(g));
+    let gdt = put("gdt", "W0D", "G·dt", g.times(dt));
+    let a = put("w0a", "W0D", "G·dt + P", gdt.plus(p));
+    put("w0e", "W0D", "(G·dt + P)·dt (W0 exact)", a.times(dt));
     put(
         "de",
         "W0D",
         "2·(G·dt)·dt (D exact)",
-        gdt.mul(dt).scale_pow2(1),
+        gdt.times(dt).scale_pow2(1),
     );
     match cfg.iter {
         IterMethod::Fdiff => {
-            put("nw", "pixel", "N + W", Sized::of(f.n).add(Sized::of(f.w)));
-            put("wd", "pixel", "W + D", Sized::of(f.w).add(Sized::of(f.d)));
+            put(
+                "nw",
+                "pixel",
+                "N + W",
+                Sized::of(f[RegId::N]).plus(Sized::of(f[RegId::W])),
+            );
+            put(
+                "wd",
+                "pixel",
+                "W + D",
+                Sized::of(f[RegId::W]).plus(Sized::of(f[RegId::D])),
+            );
         }
         IterMethod::Horner => {
             let i = Sized {
                 width: cfg.counter_bits() + 1,
                 frac: 0,
             };
-            let t = Sized::of(f.t);
-            put("te", "pixel", "i·dt (t exact)", i.mul(dt));
-            let gt = put("gt", "pixel", "G·t", g.mul(t));
-            put("ae", "pixel", "G·t + P (A exact)", gt.add(p));
-            let at = put("at", "pixel", "A·t", Sized::of(f.a).mul(t));
-            put("ne", "pixel", "A·t + Q (N exact)", at.add(Sized::of(f.q)));
+            let t = Sized::of(f[RegId::T]);
+            put("te", "pixel", "i·dt (t exact)", i.times(dt));
+            let gt = put("gt", "pixel", "G·t", g.times(t));
+            put("ae", "pixel", "G·t + P (A exact)", gt.plus(p));
+            let at = put("at", "pixel", "A·t", Sized::of(f[RegId::A]).times(t));
+            put(
+                "ne",
+                "pixel",
+                "A·t + Q (N exact)",
+                at.plus(Sized::of(f[RegId::Q])),
+            );
         }
     }
     v
