@@ -123,6 +123,8 @@ fn golden_sets_record_every_register_the_table_says() {
     let m = spanshade::golden::write_set(dir.path(), &dp, &params).unwrap();
     let files: Vec<String> = m.files.iter().map(|f| f.name.clone()).collect();
     want.push("len.hex".into());
+    // the files that are no register's: timing, flags, counts, digest
+    want.extend(spanshade::golden::TIMING_FILES.map(String::from));
     assert_eq!(set(files.clone()), set(want), "{files:?}");
     assert!(spanshade::golden::check(dir.path()).unwrap().passed());
 }
