@@ -31,6 +31,10 @@ pub enum Command {
     Trace(commands::trace::TraceArgs),
     /// Golden vectors for RTL testbenches and bit-accuracy regression: write, --check, --update.
     Golden(commands::golden::GoldenArgs),
+    /// Render a mesh from the datapath's normals and from slerp's: PNGs, error heatmap, montage.
+    Render(commands::render::RenderArgs),
+    /// The spans a mesh gives the unit: count, length and angle histograms.
+    Spans(commands::spans::SpansArgs),
     /// Print a design point (the default, or the one the flags describe) as TOML.
     Config(commands::config::ConfigArgs),
     /// Synthesizable Verilog-2001 of a design point and its self-checking testbench.
@@ -62,5 +66,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Trace(a) => commands::trace::run(a),
         Command::Golden(a) => commands::golden::run(a),
         Command::Rtl(a) => commands::rtl::run(a),
+        Command::Render(a) => commands::render::run(a),
+        Command::Spans(a) => commands::spans::run(a),
     }
 }

@@ -5,8 +5,10 @@ pub mod golden;
 pub mod optimize;
 pub mod paper;
 pub mod quantize;
+pub mod render;
 pub mod rtl;
 pub mod span;
+pub mod spans;
 pub mod sweep;
 pub mod trace;
 
