@@ -14,6 +14,32 @@ use spanshade::toolchain;
 
 const POINTS: usize = 20;
 
+/// Design points an earlier draw found a bug with, run every time beside the random ones.
+const REGRESSIONS: [&str; 1] = [
+    // a quantizer whose rounded value is one bit wide (Verilator: bit select of a scalar wire)
+    r#"max_len = 17
+h = "cheb2"
+iter = "fdiff"
+rounding = "trunc"
+overflow = "wrap"
+[formats]
+in = "s3f5"
+r = "s5f3"
+h = "s5f3"
+coef = "s4f3"
+S = "s6f3"
+G = "s5f2"
+P = "s6f3"
+Q = "s5f3"
+dt = "u4f3"
+W = "s10f7"
+D = "s14f11"
+N = "s9f7"
+t = "s2f5"
+A = "s7f3"
+"#,
+];
+
 /// A random design point the RTL can build.
 fn design(rng: &mut ChaCha8Rng) -> Datapath {
     loop {
@@ -85,9 +111,13 @@ fn random_design_points_pass_their_own_golden_sets_in_icarus() {
         "rtl property seed {seed} (SPANSHADE_RTL_SEED={seed} reproduces this run)"
     ));
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let points: Vec<(Datapath, u64)> = (0..POINTS)
+    let mut points: Vec<(Datapath, u64)> = (0..POINTS)
         .map(|_| (design(&mut rng), rng.gen_range(0..1u64 << 62)))
         .collect();
+    for toml in REGRESSIONS {
+        let cfg = DatapathConfig::from_toml_str(toml).unwrap();
+        points.push((Datapath::new(cfg).unwrap(), 1));
+    }
     let next = std::sync::atomic::AtomicUsize::new(0);
     let failures = std::sync::Mutex::new(Vec::new());
     let overflowed = std::sync::atomic::AtomicUsize::new(0);
@@ -118,7 +148,10 @@ fn random_design_points_pass_their_own_golden_sets_in_icarus() {
     assert!(failures.is_empty(), "{}", failures.join("\n\n"));
     // the draw reaches the overflow logic, not only the clean path
     let o = overflowed.into_inner();
-    spanshade::output::stdout::note(&format!("{o} of {POINTS} points overflowed some register"));
+    spanshade::output::stdout::note(&format!(
+        "{o} of {} points overflowed some register",
+        points.len()
+    ));
     assert!(
         o >= 2,
         "only {o} of {POINTS} points overflowed (seed {seed})"

@@ -42,9 +42,10 @@ impl Nets {
         true
     }
 
-    /// A plain (unsigned) wire of `width` bits.
+    /// A plain (unsigned) wire of `width` bits, declared with a range even for one bit, since
+    /// the quantizer selects bits of it.
     pub fn bits(&mut self, name: &str, width: u32, expr: &str, why: &str) -> String {
-        self.declare(name, &vrange("wire", width), expr, why);
+        self.declare(name, &format!("wire [{}:0]", width - 1), expr, why);
         name.to_string()
     }
 
