@@ -120,11 +120,8 @@ mod tests {
             e.contains("exact") && e.contains("cheb2") && e.contains("cheb3"),
             "{e}"
         );
-        let dp = Datapath::new(DatapathConfig {
-            max_len: RTL_MAX_LEN + 1,
-            ..DatapathConfig::default()
-        })
-        .unwrap();
+        let dp = Datapath::new(DatapathConfig::from_frac(14, None, None, RTL_MAX_LEN + 1).unwrap())
+            .unwrap();
         assert_eq!(verilog(&dp), Err(RtlError::MaxLen(RTL_MAX_LEN + 1)));
     }
 }
