@@ -43,6 +43,8 @@ pub enum Command {
     Completions(commands::completions::CompletionsArgs),
     /// Print a man page (roff), of spanshade or of one command.
     Man(commands::man::ManArgs),
+    /// Synthesizable Verilog-2001 of a design point and its self-checking testbench.
+    Rtl(commands::rtl::RtlArgs),
 }
 
 /// Parse the arguments, run the command, report an error on one line.
@@ -72,6 +74,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Golden(a) => commands::golden::run(a),
         Command::Completions(a) => commands::completions::run(a, Cli::command()),
         Command::Man(a) => commands::man::run(a, Cli::command()),
+        Command::Rtl(a) => commands::rtl::run(a),
         Command::Render(a) => commands::render::run(a),
         Command::Spans(a) => commands::spans::run(a),
     }

@@ -9,6 +9,7 @@ pub mod optimize;
 pub mod paper;
 pub mod quantize;
 pub mod render;
+pub mod rtl;
 pub mod span;
 pub mod spans;
 pub mod sweep;
