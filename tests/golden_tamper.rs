@@ -48,7 +48,9 @@ fn check_panics(dir: &Path) -> Option<String> {
 /// Edit the manifest as TOML: `path` is dotted (`design.formats.in`, `files.3.words`).
 fn set_manifest(dir: &Path, path: &str, v: toml::Value) {
     let p = dir.join("manifest.toml");
-    let mut doc: toml::Value = std::fs::read_to_string(&p).unwrap().parse().unwrap();
+    // A whole document parses as a table (toml 1.x parses `Value` from a single value only).
+    let table: toml::Table = std::fs::read_to_string(&p).unwrap().parse().unwrap();
+    let mut doc = toml::Value::Table(table);
     let mut cur = &mut doc;
     let keys: Vec<&str> = path.split('.').collect();
     for k in &keys[..keys.len() - 1] {
