@@ -17,6 +17,7 @@ pub mod progress;
 pub mod reference;
 pub mod render;
 pub mod rtl;
+pub mod search_args;
 pub mod span_report;
 pub mod speed;
 pub mod sweep;

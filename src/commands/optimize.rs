@@ -8,6 +8,7 @@ use crate::output::file::{check_writable, write_file};
 use crate::output::stdout::{note_raw, print};
 use crate::output::{human_f64, render, OutputFormat};
 use crate::progress::Progress;
+use crate::search_args::{PoolArgs, TargetArgs, DEFAULT_TARGET_LSB8};
 use crate::sweep::evaluate::Prepared;
 use crate::sweep::row::Target;
 use crate::workload::args::WorkloadArgs;
@@ -21,7 +22,6 @@ use std::path::PathBuf;
 pub const DEFAULT_VALIDATE_SEED: u64 = 20261214;
 /// The validation workload has this many times the search's spans unless `--validate-spans`.
 pub const VALIDATE_SPANS_FACTOR: usize = 4;
-pub const DEFAULT_TARGET_LSB8: f64 = 1.0;
 
 #[derive(clap::Args, Debug)]
 pub struct OptimizeArgs {
@@ -29,17 +29,8 @@ pub struct OptimizeArgs {
     pub design: DesignArgs,
     #[command(flatten)]
     pub workload: WorkloadArgs,
-    /// Target: max error in 8-bit display levels (255·max err_vec) [default: 1].
-    #[arg(
-        long,
-        value_name = "X",
-        allow_negative_numbers = true,
-        conflicts_with = "target_ang_deg"
-    )]
-    pub target_lsb8: Option<f64>,
-    /// Target: max angle to slerp in degrees.
-    #[arg(long, value_name = "X", allow_negative_numbers = true)]
-    pub target_ang_deg: Option<f64>,
+    #[command(flatten)]
+    pub target: TargetArgs,
     /// What to minimize.
     #[arg(long, value_enum, default_value_t)]
     pub cost: CostModel,
@@ -61,20 +52,11 @@ pub struct OptimizeArgs {
     /// Report: a table (with the TOML below it), CSV (one row per register) or JSON.
     #[arg(long, value_enum, default_value_t)]
     pub format: OutputFormat,
-    /// Worker threads [default: all cores]. Results are identical at any count.
-    #[arg(short = 'j', long, value_name = "N")]
-    pub jobs: Option<usize>,
+    #[command(flatten)]
+    pub pool: PoolArgs,
     /// No progress bar and no summary on stderr.
     #[arg(long, short = 'q')]
     pub quiet: bool,
-}
-
-fn positive(flag: &str, x: f64) -> anyhow::Result<f64> {
-    if x > 0.0 && x.is_finite() {
-        Ok(x)
-    } else {
-        Err(anyhow!("{flag} {x}: must be a positive number"))
-    }
 }
 
 fn parse_regs(text: &str) -> anyhow::Result<Vec<RegId>> {
@@ -92,11 +74,10 @@ fn parse_regs(text: &str) -> anyhow::Result<Vec<RegId>> {
 /// The flags, validated into a request and the two workloads' flags.
 fn plan(a: &OptimizeArgs) -> anyhow::Result<(Request, WorkloadArgs, WorkloadArgs)> {
     a.workload.validate()?;
-    let target = match (a.target_lsb8, a.target_ang_deg) {
-        (Some(x), _) => Target::Lsb8(positive("--target-lsb8", x)?),
-        (_, Some(x)) => Target::AngDeg(positive("--target-ang-deg", x)?),
-        _ => Target::Lsb8(DEFAULT_TARGET_LSB8),
-    };
+    let target = a
+        .target
+        .target()?
+        .unwrap_or(Target::Lsb8(DEFAULT_TARGET_LSB8));
     let mut design = a.design.clone();
     design.unit_max_len = design.unit_max_len.or(Some(a.workload.max_len));
     let base = design.resolve()?;
@@ -133,11 +114,6 @@ fn plan(a: &OptimizeArgs) -> anyhow::Result<(Request, WorkloadArgs, WorkloadArgs
     validation
         .validate()
         .map_err(|e| anyhow!("{}", e.to_string().replace("--spans", "--validate-spans")))?;
-    if let Some(j) = a.jobs {
-        if j == 0 {
-            bail!("-j 0: at least one worker thread");
-        }
-    }
     if let Some(p) = &a.output {
         check_writable(p, "--output")?;
     }
@@ -161,13 +137,7 @@ fn plan(a: &OptimizeArgs) -> anyhow::Result<(Request, WorkloadArgs, WorkloadArgs
 
 pub fn run(a: OptimizeArgs) -> anyhow::Result<()> {
     let (req, search, validation) = plan(&a)?;
-    let pool = {
-        let mut b = rayon::ThreadPoolBuilder::new();
-        if let Some(j) = a.jobs {
-            b = b.num_threads(j);
-        }
-        b.build()?
-    };
+    let pool = a.pool.pool()?;
     let outcome = pool.install(|| -> anyhow::Result<Outcome> {
         let search_p = Prepared::new(search.build()?.as_ref());
         let validation = Prepared::new(

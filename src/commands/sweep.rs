@@ -5,6 +5,7 @@ use crate::output::file::{check_writable, Incremental};
 use crate::output::stdout::{note, note_raw};
 use crate::output::{render, OutputFormat};
 use crate::progress::Progress;
+use crate::search_args::{PoolArgs, TargetArgs, DEFAULT_TARGET_LSB8};
 use crate::sweep::answer::answer;
 use crate::sweep::axes::{first_repeat, parse_int_list, parse_name_list, Axes, Vary};
 use crate::sweep::row::{rows, PointResult, SweepRow, TableRow, Target};
@@ -20,7 +21,6 @@ use std::time::{Duration, Instant};
 /// fraction bits with automatic guards, for each h method, against one 8-bit display level.
 pub const DEFAULT_FRAC: &str = "6..=22";
 pub const DEFAULT_H: &str = "exact,cheb2,cheb3";
-pub const DEFAULT_TARGET_LSB8: f64 = 1.0;
 
 #[derive(clap::Args, Debug, Clone)]
 pub struct SweepArgs {
@@ -56,17 +56,8 @@ pub struct SweepArgs {
     /// Axis: overflow modes, a comma list (wrap, sat).
     #[arg(long, value_name = "LIST")]
     pub overflow: Option<String>,
-    /// Target: max error in 8-bit display levels (255·max err_vec); marks and names the cheapest.
-    #[arg(
-        long,
-        value_name = "X",
-        allow_negative_numbers = true,
-        conflicts_with = "target_ang_deg"
-    )]
-    pub target_lsb8: Option<f64>,
-    /// Target: max angle to slerp in degrees.
-    #[arg(long, value_name = "X", allow_negative_numbers = true)]
-    pub target_ang_deg: Option<f64>,
+    #[command(flatten)]
+    pub target: TargetArgs,
     /// Output: a table, CSV (one row per design point) or JSON (the same fields). max, mean and
     /// rms errors are exact; p999_err_vec comes from a log histogram: an upper bound on the
     /// exact nearest-rank p99.9, at most 0.79% (2^-7) above it.
@@ -80,9 +71,8 @@ pub struct SweepArgs {
     /// Draw max error against cost to FILE.svg or FILE.png.
     #[arg(long, value_name = "FILE")]
     pub plot: Option<PathBuf>,
-    /// Worker threads [default: all cores]. Results are identical at any count.
-    #[arg(short = 'j', long, value_name = "N")]
-    pub jobs: Option<usize>,
+    #[command(flatten)]
+    pub pool: PoolArgs,
     /// No progress bar.
     #[arg(long, short = 'q')]
     pub quiet: bool,
@@ -179,17 +169,10 @@ impl SweepArgs {
         if let Some(o) = &self.overflow {
             axes.overflow = parse_name_list("--overflow", o)?;
         }
-        let target = match (self.target_lsb8, self.target_ang_deg) {
-            (Some(x), _) => Some(Target::Lsb8(positive("--target-lsb8", x)?)),
-            (_, Some(x)) => Some(Target::AngDeg(positive("--target-ang-deg", x)?)),
-            _ if is_default => Some(Target::Lsb8(DEFAULT_TARGET_LSB8)),
-            _ => None,
+        let target = match self.target.target()? {
+            None if is_default => Some(Target::Lsb8(DEFAULT_TARGET_LSB8)),
+            t => t,
         };
-        if let Some(j) = self.jobs {
-            if j == 0 {
-                bail!("-j 0: at least one worker thread");
-            }
-        }
         if let Some(p) = &self.output {
             check_writable(p, "--output")?;
         }
@@ -251,14 +234,6 @@ impl SweepArgs {
     }
 }
 
-fn positive(flag: &str, x: f64) -> anyhow::Result<f64> {
-    if x > 0.0 && x.is_finite() {
-        Ok(x)
-    } else {
-        Err(anyhow!("{flag} {x}: must be a positive number"))
-    }
-}
-
 /// The whole output in `format`, with the answer lines under a table.
 pub fn render_rows(
     format: OutputFormat,
@@ -278,13 +253,7 @@ pub fn render_rows(
 
 pub fn run(a: SweepArgs) -> anyhow::Result<()> {
     let plan = a.plan()?;
-    let pool = {
-        let mut b = rayon::ThreadPoolBuilder::new();
-        if let Some(j) = a.jobs {
-            b = b.num_threads(j);
-        }
-        b.build()?
-    };
+    let pool = a.pool.pool()?;
     pool.install(|| execute(&a, &plan))
 }
 
