@@ -4,31 +4,10 @@
 mod common;
 use common::*;
 use spanshade::golden::check;
-use std::path::{Path, PathBuf};
-
-fn sets() -> Vec<PathBuf> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden");
-    let mut v: Vec<PathBuf> = std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.join("manifest.toml").exists())
-        .collect();
-    v.sort();
-    v
-}
-
-fn copy_set(src: &Path) -> tempfile::TempDir {
-    let dst = tempfile::tempdir().unwrap();
-    for e in std::fs::read_dir(src).unwrap() {
-        let p = e.unwrap().path();
-        std::fs::copy(&p, dst.path().join(p.file_name().unwrap())).unwrap();
-    }
-    dst
-}
 
 #[test]
 fn every_committed_set_matches_the_model_bit_for_bit() {
-    let sets = sets();
+    let sets = golden_sets();
     assert!(sets.len() >= 6, "at least six committed sets");
     for s in sets {
         let r = check(&s).unwrap_or_else(|e| panic!("{}: {e:#}", s.display()));
@@ -39,7 +18,7 @@ fn every_committed_set_matches_the_model_bit_for_bit() {
 
 #[test]
 fn the_sets_cover_the_design_space() {
-    let ms: Vec<_> = sets()
+    let ms: Vec<_> = golden_sets()
         .iter()
         .map(|s| spanshade::golden::read_manifest(s).unwrap())
         .collect();
@@ -70,7 +49,7 @@ fn the_sets_cover_the_design_space() {
 
 #[test]
 fn a_flipped_bit_fails_the_check_and_is_named() {
-    let src = &sets()[0];
+    let src = &golden_sets()[0];
     let dir = copy_set(src);
     let path = dir.path().join("n.hex");
     let text = std::fs::read_to_string(&path).unwrap();
@@ -114,7 +93,10 @@ fn flip_lowest_bit(word: &str) -> String {
 
 #[test]
 fn a_changed_design_point_fails_the_check() {
-    let src = sets().into_iter().find(|s| s.ends_with("default")).unwrap();
+    let src = golden_sets()
+        .into_iter()
+        .find(|s| s.ends_with("default"))
+        .unwrap();
     let dir = copy_set(&src);
     let mpath = dir.path().join("manifest.toml");
     let text = std::fs::read_to_string(&mpath).unwrap();
@@ -135,7 +117,7 @@ fn a_changed_design_point_fails_the_check() {
 
 #[test]
 fn a_truncated_file_is_a_clear_error() {
-    let dir = copy_set(&sets()[0]);
+    let dir = copy_set(&golden_sets()[0]);
     let path = dir.path().join("n.hex");
     let text = std::fs::read_to_string(&path).unwrap();
     std::fs::write(&path, &text[..text.len() / 2]).unwrap();
@@ -158,7 +140,7 @@ fn a_truncated_file_is_a_clear_error() {
 
 #[test]
 fn a_missing_or_malformed_manifest_is_a_clear_error() {
-    let dir = copy_set(&sets()[0]);
+    let dir = copy_set(&golden_sets()[0]);
     let m = dir.path().join("manifest.toml");
     std::fs::write(&m, "version = 1\nseed = \"x\"\n").unwrap();
     assert_fails_naming(
@@ -176,7 +158,7 @@ fn a_missing_or_malformed_manifest_is_a_clear_error() {
 
 #[test]
 fn update_rewrites_a_set_identically_when_the_model_is_unchanged() {
-    let src = sets()
+    let src = golden_sets()
         .into_iter()
         .find(|s| s.ends_with("narrow_wrap"))
         .unwrap();

@@ -3,6 +3,7 @@
 //! manifest field the model can recompute is compared.
 
 mod common;
+use common::copy_set;
 use proptest::prelude::*;
 use spanshade::golden::check;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -24,15 +25,6 @@ const FILES: &[&str] = &[
     "n.hex",
     "manifest.toml",
 ];
-
-fn copy_set(src: &Path) -> tempfile::TempDir {
-    let dst = tempfile::tempdir().unwrap();
-    for e in std::fs::read_dir(src).unwrap() {
-        let p = e.unwrap().path();
-        std::fs::copy(&p, dst.path().join(p.file_name().unwrap())).unwrap();
-    }
-    dst
-}
 
 /// Whether the check panicked (an error or any report is fine).
 fn check_panics(dir: &Path) -> Option<String> {

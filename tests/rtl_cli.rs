@@ -112,15 +112,6 @@ fn config_widths_prints_every_intermediate_from_the_design_point() {
     );
 }
 
-fn copy_set(src: &Path) -> tempfile::TempDir {
-    let dst = tempfile::tempdir().unwrap();
-    for e in std::fs::read_dir(src).unwrap() {
-        let p = e.unwrap().path();
-        std::fs::copy(&p, dst.path().join(p.file_name().unwrap())).unwrap();
-    }
-    dst
-}
-
 #[test]
 fn golden_check_compares_the_timing_and_the_flags() {
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden/narrow_sat");

@@ -9,17 +9,6 @@ use spanshade::golden::read_manifest;
 use spanshade::toolchain;
 use std::path::{Path, PathBuf};
 
-fn sets() -> Vec<PathBuf> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden");
-    let mut v: Vec<PathBuf> = std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.join("manifest.toml").exists())
-        .collect();
-    v.sort();
-    v
-}
-
 fn datapath(set: &Path) -> Datapath {
     Datapath::new(read_manifest(set).unwrap().design).unwrap()
 }
@@ -44,7 +33,7 @@ fn every_committed_set_passes_the_generated_rtl_in_icarus() {
     if !require_tools(&["iverilog"]) {
         return;
     }
-    let sets = sets();
+    let sets = golden_sets();
     assert!(sets.len() >= 6);
     let results: Vec<(PathBuf, Option<toolchain::Verdict>)> = std::thread::scope(|s| {
         let handles: Vec<_> = sets
@@ -107,7 +96,7 @@ fn a_set_of_another_design_point_fails_naming_both_digests() {
     if !require_tools(&["iverilog"]) {
         return;
     }
-    let sets = sets();
+    let sets = golden_sets();
     let default = sets.iter().find(|s| s.ends_with("default")).unwrap();
     let other = sets.iter().find(|s| s.ends_with("narrow_sat")).unwrap();
     let tmp = tempfile::tempdir().unwrap();
@@ -134,7 +123,7 @@ fn verilator_lint_is_clean_but_for_the_readme_waivers() {
         .iter()
         .map(|(w, _)| *w)
         .collect();
-    for set in sets() {
+    for set in golden_sets() {
         let dp = datapath(&set);
         let Ok(v) = rtl_model::back::verilog(&dp) else {
             continue;

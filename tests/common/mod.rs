@@ -80,3 +80,25 @@ pub fn require_tools(tools: &[&str]) -> bool {
     skip(&what);
     false
 }
+
+/// The committed golden sets (every folder of tests/golden with a manifest), sorted.
+pub fn golden_sets() -> Vec<std::path::PathBuf> {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden");
+    let mut v: Vec<std::path::PathBuf> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.join("manifest.toml").exists())
+        .collect();
+    v.sort();
+    v
+}
+
+/// A private copy of a golden set, to tamper with.
+pub fn copy_set(src: &std::path::Path) -> tempfile::TempDir {
+    let dst = tempfile::tempdir().unwrap();
+    for e in std::fs::read_dir(src).unwrap() {
+        let p = e.unwrap().path();
+        std::fs::copy(&p, dst.path().join(p.file_name().unwrap())).unwrap();
+    }
+    dst
+}
