@@ -1,6 +1,9 @@
 //! The batch driver: whole spans, the same arithmetic as the cycle driver, no pipeline control.
 
+use super::iterate::{FdiffLoop, Lanes};
+use super::setup_narrow::NarrowSetup;
 use super::{Datapath, SetupRegs, SpanInput, SpanOverflow, Vec3Raw};
+use crate::config::IterMethod;
 
 impl Datapath {
     /// Run one span: setup, then every pixel. The `len` emitted normals (raw in N's format) are
@@ -28,6 +31,13 @@ impl Datapath {
         if input.len == 0 {
             return SpanOverflow::default();
         }
+        if let (Some(narrow), IterMethod::Fdiff, true) = (
+            &self.narrow,
+            self.config().iter,
+            self.fdiff != FdiffLoop::Wide,
+        ) {
+            return self.run_span_narrow(narrow, input, emit);
+        }
         let s = self.run_setup(input, 0);
         let mut it = self.load(&s);
         emit(&it.n);
@@ -35,10 +45,38 @@ impl Datapath {
         it.ovf
     }
 
-    /// The setup stage alone: the span's setup registers after its last setup step. In
-    /// `i64` where every intermediate fits (`setup64.rs`), else by the cycle driver's steps.
+    /// The whole span in `i64` locals: the narrow setup, then the narrow fdiff loop, with no
+    /// register bank built in between (what short spans spend most of their time on).
+    #[inline]
+    fn run_span_narrow(
+        &self,
+        narrow: &NarrowSetup,
+        input: &SpanInput,
+        mut emit: impl FnMut(&Vec3Raw),
+    ) -> SpanOverflow {
+        let mut ovf = SpanOverflow::default();
+        let x = narrow.run(self, input, &mut ovf);
+        let cycle = self.pixel_cycle(0);
+        let n = [
+            narrow.pixel0(x.q[0], &mut ovf, cycle),
+            narrow.pixel0(x.q[1], &mut ovf, cycle),
+            narrow.pixel0(x.q[2], &mut ovf, cycle),
+        ];
+        emit(&n.map(|c| c as i128));
+        let mut lanes = Lanes { n, w: x.w0, d: x.d };
+        let mut i = 0;
+        self.fdiff_lanes(&mut lanes, &mut i, &mut ovf, input.len - 1, emit);
+        ovf
+    }
+
+    /// The setup stage alone: the span's setup registers after its last setup step. In plain
+    /// `i64` where the formats bound every intermediate (`setup_narrow.rs`), else in checked
+    /// `i64` where this span's fit (`setup64.rs`), else by the cycle driver's steps.
     #[inline]
     pub fn run_setup(&self, input: &SpanInput, span: u64) -> SetupRegs {
+        if let Some(narrow) = &self.narrow {
+            return narrow.run_regs(self, input, span);
+        }
         let latched = SetupRegs::accept(input, span);
         if self.setup64 {
             let mut s = latched;

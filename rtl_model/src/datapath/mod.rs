@@ -109,6 +109,7 @@ mod overflow;
 mod regs;
 mod setup;
 mod setup64;
+mod setup_narrow;
 mod span;
 
 pub use cycle::{
@@ -158,8 +159,13 @@ pub struct Datapath {
     /// The fdiff loop's adders: N + W into N, W + D into W.
     add_nw: adder::Adder,
     add_wd: adder::Adder,
-    /// The batch driver's setup may run in `i64` (every format fits; see `setup64.rs`).
+    /// The batch driver's setup may run in checked `i64` (every format fits; see `setup64.rs`).
     setup64: bool,
+    /// The batch driver's setup in unchecked `i64`, where the formats bound every
+    /// intermediate (`setup_narrow.rs`); it comes first.
+    narrow: Option<setup_narrow::NarrowSetup>,
+    /// The fdiff loop this design point runs.
+    fdiff: iterate::FdiffLoop,
 }
 
 const CHECKED: &str = "exact intermediate exceeds 128 bits despite the design-point width check";
@@ -194,8 +200,12 @@ impl Datapath {
             coef_overflows,
             schedule,
             setup64: false,
+            narrow: None,
+            fdiff: iterate::FdiffLoop::Wide,
         };
-        dp.setup64 = dp.setup_fits_i64();
+        dp.fdiff = iterate::FdiffLoop::plan(&dp.cfg.formats, &dp.add_nw, &dp.add_wd, dp.rounding);
+        dp.setup64 = dp.setup_fits_i64() && setup_narrow::knows_h(&dp.cfg.h);
+        dp.narrow = setup_narrow::NarrowSetup::plan(&dp);
         Ok(dp)
     }
 

@@ -1,6 +1,6 @@
 //! The setup stage's steps: one function per clock, shared by both drivers.
 
-use super::{add, mul, sub, Datapath, SetupRegs, SetupStep};
+use super::{add, mul, sub, Datapath, SetupRegs, SetupStep, SpanOverflow};
 use crate::config::RegId;
 use crate::fixed_point::{reciprocal_raw, Exact, Fx};
 
@@ -91,16 +91,21 @@ impl Datapath {
 
     /// The ideal h of r's exact value, in f64 (correctly rounded sqrt and divide), then rounded.
     pub(super) fn exact_h(&self, s: &mut SetupRegs, cycle: u32) -> i128 {
+        self.exact_h_of(s.r, &mut s.ovf, cycle)
+    }
+
+    /// [`exact_h`](Self::exact_h) of a raw r (shared with the `i64` setup paths).
+    pub(super) fn exact_h_of(&self, r: i128, ovf: &mut SpanOverflow, cycle: u32) -> i128 {
         let fmt = self.format(RegId::H);
-        let r = self.ex(RegId::R, s.r).to_f64();
+        let r = self.ex(RegId::R, r).to_f64();
         let ideal = 1.0 / (2.0 * (1.0 + r)).sqrt();
         match Fx::from_f64_rounded(ideal, fmt, self.config().rounding, self.config().overflow) {
             Ok((x, o)) if ideal > 0.0 => {
-                s.ovf.note(RegId::H, cycle, o);
+                ovf.note(RegId::H, cycle, o);
                 x.raw()
             }
             _ => {
-                s.ovf.record(RegId::H, cycle);
+                ovf.record(RegId::H, cycle);
                 fmt.max_raw()
             }
         }

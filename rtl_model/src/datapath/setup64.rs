@@ -6,7 +6,7 @@
 //! right shift or an exact left shift; rounding ties, wrap and saturation beyond that are the
 //! general `quantize_raw`'s, called with the same exact value.
 
-use super::{Datapath, SetupRegs, SetupStep};
+use super::{Datapath, SetupRegs, SetupStep, SpanOverflow};
 use crate::config::RegId;
 use crate::fixed_point::{quantize_raw, reciprocal_raw, Rounding};
 
@@ -124,7 +124,7 @@ impl Datapath {
                         let e = self.e(In, s.nl[c]).add(self.e(In, s.np[c]))?;
                         s.s[c] = self.q64(S, e, s, cycle);
                     }
-                    s.dt = self.dt_rom(s, cycle);
+                    s.dt = self.dt_rom(s.len, &mut s.ovf, cycle);
                 }
                 SetupStep::H(j) => {
                     let (coef, coef_overflows) = self.coefficients();
@@ -186,12 +186,12 @@ impl Datapath {
     /// The reciprocal ROM's entry for the span's length, by `u64` division where the format
     /// allows (the same rounding of the exact rational as `reciprocal_raw`).
     #[inline(always)]
-    fn dt_rom(&self, s: &mut SetupRegs, cycle: u32) -> i128 {
-        if s.len < 2 {
+    pub(super) fn dt_rom(&self, len: u32, ovf: &mut SpanOverflow, cycle: u32) -> i128 {
+        if len < 2 {
             return 0;
         }
         let fmt = self.format(RegId::Dt);
-        let d = (s.len - 1) as u64;
+        let d = (len - 1) as u64;
         let f = fmt.frac();
         if (0..63).contains(&f) {
             let num = 1u64 << f;
@@ -207,13 +207,13 @@ impl Datapath {
             }
         }
         let (raw, o) = reciprocal_raw(d, fmt, self.rounding, self.overflow);
-        s.ovf.note(RegId::Dt, cycle, o);
+        ovf.note(RegId::Dt, cycle, o);
         raw
     }
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use crate::config::{DatapathConfig, HMethod, RegId};
     use crate::datapath::SpanInput;
     use crate::fixed_point::{Format, OverflowMode, Rounding};
@@ -223,7 +223,7 @@ mod tests {
     /// Design points around the `--frac` shorthand with every register's width and fraction
     /// moved at random: narrow ones overflow, wide ones (up to 62 bits, and past it, where the
     /// i64 path is off) make the checked arithmetic fall back.
-    fn design_point() -> impl Strategy<Value = DatapathConfig> {
+    pub(in crate::datapath) fn design_point() -> impl Strategy<Value = DatapathConfig> {
         (
             2u32..=30,
             1u32..=2000,
@@ -276,7 +276,14 @@ mod tests {
                 len: len % dp.config().max_len + 1,
                 in_overflows,
             };
-            prop_assert_eq!(dp.run_setup(&input, 7), dp.run_setup_general(&input, 7));
+            let general = dp.run_setup_general(&input, 7);
+            if dp.setup64 {
+                let mut s = crate::datapath::SetupRegs::accept(&input, 7);
+                if dp.setup_i64(&mut s).is_some() {
+                    prop_assert_eq!(s, general);
+                }
+            }
+            prop_assert_eq!(dp.run_setup(&input, 7), general);
         }
     }
 
