@@ -3,6 +3,7 @@
 //! The cycle-level datapath and the fixed-point arithmetic live in the `rtl_model` crate; this
 //! crate holds the float references, the workloads, the sweep, the tracer and the CLI.
 
+pub mod area;
 pub mod cli;
 pub mod commands;
 pub mod design;

@@ -1,7 +1,9 @@
-//! Finding and running the external hardware tools: Icarus Verilog (`iverilog`, `vvp`) and
-//! Verilator. Each run is a subprocess with its output captured; a missing tool is an error that
+//! Finding and running the external hardware tools: Icarus Verilog (`iverilog`, `vvp`), Yosys
+//! ([`yosys`]) and Verilator. Each run is a subprocess with its output captured; a missing tool is an error that
 //! names it and how to install it. Nothing here knows about sweeps or golden sets beyond the
 //! folder a testbench is handed.
+
+pub mod yosys;
 
 use anyhow::{anyhow, bail, Context};
 use std::path::{Path, PathBuf};

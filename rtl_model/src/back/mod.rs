@@ -17,6 +17,32 @@ pub use verilog::{verilog, verilog_mutant, Mutation};
 use crate::config::{HMethod, RTL_MAX_WIDTH};
 use crate::Datapath;
 
+/// The top module of the RTL.
+pub const TOP: &str = "spanshade_dp";
+
+/// One module of the RTL, one file each.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Module {
+    /// Its file name (`NAME.v`).
+    pub file: &'static str,
+    /// Its Verilog module name.
+    pub name: &'static str,
+    /// The part of the datapath it holds, for area reports (`setup`, `iteration`, `control`;
+    /// `datapath` for a module that holds all of them).
+    pub stage: &'static str,
+    pub text: String,
+}
+
+/// Every module of `dp`'s RTL, top last.
+pub fn modules(dp: &Datapath) -> Result<Vec<Module>, RtlError> {
+    Ok(vec![Module {
+        file: "spanshade_dp.v",
+        name: TOP,
+        stage: "datapath",
+        text: verilog(dp)?,
+    }])
+}
+
 /// The largest `max_len` the RTL takes: the dt ROM is a case table with one entry per length.
 pub const RTL_MAX_LEN: u32 = 1 << 16;
 
