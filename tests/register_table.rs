@@ -128,6 +128,18 @@ fn golden_sets_record_every_register_the_table_says() {
     want.extend(spanshade::golden::TIMING_FILES.map(String::from));
     assert_eq!(set(files.clone()), set(want), "{files:?}");
     assert!(spanshade::golden::check(dir.path()).unwrap().passed());
+    // the RTL testbench (emitted from the table) reads every file of the set, and no other
+    let tb = rtl_model::back::testbench(&dp, &"0".repeat(64));
+    let read: Vec<String> = tb
+        .split("open_or_fail(\"")
+        .skip(1)
+        .map(|s| s.split('"').next().unwrap().to_string())
+        .collect();
+    assert_eq!(
+        set(read.clone()),
+        set(files),
+        "the testbench reads {read:?}"
+    );
 }
 
 #[test]

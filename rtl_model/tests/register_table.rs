@@ -1,7 +1,8 @@
 //! The register table against the arithmetic: what a row says about a register holds in the
 //! datapath that runs it.
 
-use rtl_model::config::registers::{Bank, Golden, Uses};
+use rtl_model::back;
+use rtl_model::config::registers::{rtl_bank, Bank, Golden, Port, Role, Uses};
 use rtl_model::config::{DatapathConfig, HMethod, IterMethod, RegId, REGISTERS};
 use rtl_model::datapath::{Regs, SpanInput, Vec3Raw};
 use rtl_model::fixed_point::OverflowMode;
@@ -107,4 +108,169 @@ fn a_register_matters_exactly_where_its_row_says_it_is_used() {
     }
     assert!(Uses::Iter(IterMethod::Horner).by(&HMethod::Exact, IterMethod::Horner));
     assert_eq!(RegId::Coef.reg().uses, Uses::PolynomialH);
+}
+
+/// The design points the RTL checks below emit: both iteration methods, two h polynomials.
+fn rtl_points() -> Vec<Datapath> {
+    [("cheb2", IterMethod::Fdiff), ("cheb3", IterMethod::Horner)]
+        .into_iter()
+        .map(|(h, iter)| {
+            Datapath::new(DatapathConfig {
+                h: h.parse().unwrap(),
+                iter,
+                ..DatapathConfig::default()
+            })
+            .unwrap()
+        })
+        .collect()
+}
+
+/// Every register the datapath stores has a place in the RTL, where its row says: a register
+/// recorded after setup is in the setup bank (the testbench reads it there), the register
+/// recorded per pixel is an output port, the input register is the input ports (one name per
+/// golden input file), and a traced register is in the bank its trace group reads.
+#[test]
+fn every_stored_register_has_its_place_in_the_rtl() {
+    for r in &REGISTERS {
+        let stored = !matches!(r.role, Role::Wire | Role::Rom);
+        let placed = r.rtl.setup.is_some() || r.rtl.iteration.is_some();
+        assert_eq!(placed, stored, "{}: an RTL register iff stored", r.name);
+        match r.golden {
+            Golden::Setup { .. } => assert!(r.rtl.setup.is_some(), "{} in the setup bank", r.name),
+            Golden::Pixels(_) => {
+                assert_eq!(r.rtl.port, Port::Output, "{} is an output", r.name);
+                assert_eq!(
+                    r.rtl.iteration.map(|s| s.when),
+                    Some(Uses::Always),
+                    "{}",
+                    r.name
+                );
+            }
+            Golden::Inputs(files) => {
+                assert_eq!(r.rtl.port, Port::Input, "{}", r.name);
+                let names = r.rtl.setup.expect("inputs are latched").names;
+                let stems: Vec<&str> = files.iter().map(|(f, _)| &f[..f.len() - 4]).collect();
+                assert_eq!(names, stems, "{}: one input port group per file", r.name);
+            }
+            Golden::None => {}
+        }
+        if r.role == Role::Input {
+            assert_eq!(r.rtl.port, Port::Input, "{}", r.name);
+        }
+        match r.trace.map(|g| g.bank()) {
+            Some(Bank::Setup) => assert!(r.rtl.setup.is_some(), "{}", r.name),
+            Some(Bank::Iteration) => assert!(r.rtl.iteration.is_some(), "{}", r.name),
+            None => {}
+        }
+        // a design point that uses a stored register holds it in some bank of its RTL
+        for dp in rtl_points() {
+            let cfg = dp.config();
+            if stored && r.uses.by(&cfg.h, cfg.iter) {
+                let held = [Bank::Setup, Bank::Iteration].iter().any(|b| {
+                    rtl_bank(*b, &cfg.h, cfg.iter)
+                        .iter()
+                        .any(|(x, _)| x.id == r.id)
+                });
+                assert!(
+                    held,
+                    "{} is used by {} {} but not in its RTL",
+                    r.name, cfg.h, cfg.iter
+                );
+            }
+        }
+    }
+    for bank in [Bank::Setup, Bank::Iteration] {
+        for iter in [IterMethod::Fdiff, IterMethod::Horner] {
+            let at: Vec<u16> = rtl_bank(bank, &HMethod::Cheb2, iter)
+                .iter()
+                .map(|(_, s)| s.at)
+                .collect();
+            assert!(
+                at.windows(2).all(|w| w[0] < w[1]),
+                "{bank:?} {iter}: positions {at:?}"
+            );
+        }
+    }
+}
+
+/// The emitted Verilog declares and resets, at its format's width, every word of every
+/// register the table places in each bank, and the ports the table asks for; the testbench
+/// reads and compares every file the table records. A register missing from the emitter fails
+/// here.
+#[test]
+fn the_rtl_emitter_holds_every_register_of_the_table() {
+    for dp in rtl_points() {
+        let cfg = dp.config();
+        let v = back::verilog(&dp).unwrap();
+        let tb = back::testbench(&dp, &"0".repeat(64));
+        for (bank, prefix) in [(Bank::Setup, "s"), (Bank::Iteration, "it")] {
+            for (r, slot) in rtl_bank(bank, &cfg.h, cfg.iter) {
+                let w = dp.format(r.id).width();
+                for name in slot.names {
+                    for c in r.component_names(&format!("{prefix}_{name}")) {
+                        let decl = format!("    reg [{}:0] {c};\n", w - 1);
+                        let reset = format!("            {c} <= {{{w}{{1'b0}}}};\n");
+                        assert!(
+                            v.contains(&decl),
+                            "{} {}: no `{}`",
+                            cfg.h,
+                            cfg.iter,
+                            decl.trim()
+                        );
+                        assert!(
+                            v.contains(&reset),
+                            "{} {}: {c} is not reset",
+                            cfg.h,
+                            cfg.iter
+                        );
+                    }
+                }
+            }
+        }
+        for r in &REGISTERS {
+            let w = dp.format(r.id).width();
+            let (dir, slot) = match r.rtl.port {
+                Port::None => continue,
+                Port::Input => ("input ", r.rtl.setup),
+                Port::Output => ("output", r.rtl.iteration),
+            };
+            for name in slot.unwrap().names {
+                for c in r.component_names(name) {
+                    let port = format!("    {dir} wire [{}:0] {c},", w - 1);
+                    assert!(
+                        v.contains(&port),
+                        "{} {}: no port `{port}`",
+                        cfg.h,
+                        cfg.iter
+                    );
+                    assert!(
+                        tb.contains(&format!(".{c}({c})")),
+                        "the testbench connects {c}"
+                    );
+                }
+            }
+            let file = match r.golden {
+                Golden::Setup { file, .. } | Golden::Pixels(file) => file,
+                Golden::Inputs(_) | Golden::None => continue,
+            };
+            let stem = &file[..file.len() - 4];
+            assert!(
+                tb.contains(&format!("$display(\"{file}: %0d compared")),
+                "the testbench reports {file}"
+            );
+            assert!(
+                tb.contains(&format!("{stem}_mem["))
+                    && tb.contains(&format!("open_or_fail(\"{file}\")")),
+                "the testbench reads {file}"
+            );
+            if let Golden::Setup { .. } = r.golden {
+                let s = r.rtl.setup.unwrap().names[0];
+                let word = r.component_names(&format!("dut.s_{s}"))[0].clone();
+                assert!(
+                    tb.contains(&format!("], {word});")),
+                    "the testbench compares {word}"
+                );
+            }
+        }
+    }
 }

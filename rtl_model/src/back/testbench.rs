@@ -9,7 +9,8 @@
 //! at the span's last pixel. It prints per-file counts of words compared and mismatched, the
 //! first mismatches, and a last line `PASS` or `FAIL`.
 
-use crate::config::{RegId, NREG};
+use crate::config::registers::{in_listing_order, Golden, Port};
+use crate::config::{Register, NREG, REGISTERS};
 use crate::Datapath;
 use std::fmt::Write;
 
@@ -19,96 +20,102 @@ pub const TB_MAX_PIXELS: usize = 1 << 18;
 
 const AXES: [&str; 3] = ["x", "y", "z"];
 
-/// One compared file: name, word width, words per span (or pixel), memory name.
+/// One compared file: name, word width, words per span (or pixel), the register it records.
 struct File {
     name: &'static str,
     width: u32,
     each: usize,
     per_pixel: bool,
+    reg: Option<&'static Register>,
+}
+
+/// `n.hex` -> `n`.
+fn stem(file: &'static str) -> &'static str {
+    file.strip_suffix(".hex").unwrap_or(file)
+}
+
+/// The compared files: every register the table records after setup or per pixel (in its
+/// listing order, as golden sets list them), then the timing and the overflow flags.
+fn compared_files(dp: &Datapath) -> Vec<File> {
+    let mut files: Vec<File> = in_listing_order()
+        .filter_map(|r| {
+            let (file, per_pixel) = match r.golden {
+                Golden::Setup { file, .. } => (file, false),
+                Golden::Pixels(file) => (file, true),
+                Golden::None | Golden::Inputs(_) => return None,
+            };
+            Some(File {
+                name: stem(file),
+                width: dp.format(r.id).width(),
+                each: r.shape.words(),
+                per_pixel,
+                reg: Some(r),
+            })
+        })
+        .collect();
+    for (name, width) in [("accept", 32), ("pix0", 32), ("ovf", NREG as u32)] {
+        files.push(File {
+            name,
+            width,
+            each: 1,
+            per_pixel: false,
+            reg: None,
+        });
+    }
+    files
+}
+
+/// The unit's input words: (port, memory and file stem, width) of each component, from the
+/// table's input registers (one rtl name per golden input file).
+fn input_words(dp: &Datapath) -> Vec<Vec<(String, &'static str, u32)>> {
+    let mut v = Vec::new();
+    for r in REGISTERS.iter().filter(|r| r.rtl.port == Port::Input) {
+        let (Some(slot), Golden::Inputs(files)) = (r.rtl.setup, r.golden) else {
+            continue;
+        };
+        for (name, (file, _)) in slot.names.iter().zip(files) {
+            let words = r
+                .component_names(name)
+                .into_iter()
+                .map(|c| (c, stem(file), dp.format(r.id).width()))
+                .collect();
+            v.push(words);
+        }
+    }
+    v
+}
+
+/// `3*WHAT` for vectors, `WHAT` for scalars: the words of a memory.
+fn words(each: usize, what: &str) -> String {
+    match each {
+        1 => what.to_string(),
+        n => format!("{n}*{what}"),
+    }
+}
+
+/// The unit's output ports: (port names, register).
+fn output_ports() -> Vec<(Vec<String>, &'static Register)> {
+    REGISTERS
+        .iter()
+        .filter(|r| r.rtl.port == Port::Output)
+        .filter_map(|r| Some((r.component_names(r.rtl.iteration?.names[0]), r)))
+        .collect()
 }
 
 /// The testbench for `dp`'s RTL; `design_sha256` is the digest of the design point that a
 /// golden set's `digest.hex` must hold.
 pub fn testbench(dp: &Datapath, design_sha256: &str) -> String {
     let cfg = dp.config();
-    let fw = |r: RegId| dp.format(r).width();
     let lw = 32 - cfg.max_len.leading_zeros();
-    let files = [
-        File {
-            name: "r",
-            width: fw(RegId::R),
-            each: 1,
-            per_pixel: false,
-        },
-        File {
-            name: "h",
-            width: fw(RegId::H),
-            each: 1,
-            per_pixel: false,
-        },
-        File {
-            name: "dt",
-            width: fw(RegId::Dt),
-            each: 1,
-            per_pixel: false,
-        },
-        File {
-            name: "g",
-            width: fw(RegId::G),
-            each: 3,
-            per_pixel: false,
-        },
-        File {
-            name: "p",
-            width: fw(RegId::P),
-            each: 3,
-            per_pixel: false,
-        },
-        File {
-            name: "q",
-            width: fw(RegId::Q),
-            each: 3,
-            per_pixel: false,
-        },
-        File {
-            name: "w0",
-            width: fw(RegId::W),
-            each: 3,
-            per_pixel: false,
-        },
-        File {
-            name: "d",
-            width: fw(RegId::D),
-            each: 3,
-            per_pixel: false,
-        },
-        File {
-            name: "n",
-            width: fw(RegId::N),
-            each: 3,
-            per_pixel: true,
-        },
-        File {
-            name: "accept",
-            width: 32,
-            each: 1,
-            per_pixel: false,
-        },
-        File {
-            name: "pix0",
-            width: 32,
-            each: 1,
-            per_pixel: false,
-        },
-        File {
-            name: "ovf",
-            width: NREG as u32,
-            each: 1,
-            per_pixel: false,
-        },
-    ];
-    let iw = fw(RegId::In);
-    let nw = fw(RegId::N);
+    let files = compared_files(dp);
+    let idx = |name: &str| {
+        files
+            .iter()
+            .position(|f| f.name == name)
+            .expect("a compared file")
+    };
+    let inputs = input_words(dp);
+    let outputs = output_ports();
     let mut t = String::new();
     writeln!(
         t,
@@ -131,46 +138,31 @@ pub fn testbench(dp: &Datapath, design_sha256: &str) -> String {
         "    reg clk = 1'b0;\n    reg rst = 1'b1;\n    reg in_valid = 1'b0;"
     )
     .unwrap();
-    for side in ["nl", "np"] {
-        for a in AXES {
-            writeln!(t, "    reg [{}:0] {side}_{a} = {iw}'d0;", iw - 1).unwrap();
-        }
+    for (port, _, w) in inputs.iter().flatten() {
+        writeln!(t, "    reg [{}:0] {port} = {w}'d0;", w - 1).unwrap();
     }
     writeln!(
         t,
-        "    reg [{}:0] len = {lw}'d0;\n    wire in_ready, out_valid, out_first, out_last, busy;\n    \
-         wire [{}:0] n_x, n_y, n_z;\n    wire [{}:0] ovf;",
+        "    reg [{}:0] len = {lw}'d0;\n    wire in_ready, out_valid, out_first, out_last, busy;",
         lw - 1,
-        nw - 1,
-        NREG - 1
     )
     .unwrap();
+    for (ports, r) in &outputs {
+        let w = dp.format(r.id).width();
+        writeln!(t, "    wire [{}:0] {};", w - 1, ports.join(", ")).unwrap();
+    }
+    writeln!(t, "    wire [{}:0] ovf;", NREG - 1).unwrap();
     let mut conns = vec![
         ".clk(clk)".to_string(),
         ".rst(rst)".into(),
         ".in_valid(in_valid)".into(),
         ".in_ready(in_ready)".into(),
     ];
-    for side in ["nl", "np"] {
-        for a in AXES {
-            conns.push(format!(".{side}_{a}({side}_{a})"));
-        }
-    }
-    conns.extend(
-        [
-            "len",
-            "out_valid",
-            "out_first",
-            "out_last",
-            "n_x",
-            "n_y",
-            "n_z",
-            "ovf",
-            "busy",
-        ]
-        .iter()
-        .map(|s| format!(".{s}({s})")),
-    );
+    let mut names: Vec<String> = inputs.iter().flatten().map(|(p, ..)| p.clone()).collect();
+    names.extend(["len", "out_valid", "out_first", "out_last"].map(String::from));
+    names.extend(outputs.iter().flat_map(|(ports, _)| ports.clone()));
+    names.extend(["ovf", "busy"].map(String::from));
+    conns.extend(names.iter().map(|s| format!(".{s}({s})")));
     writeln!(
         t,
         "    spanshade_dp dut (\n        {}\n    );",
@@ -180,23 +172,29 @@ pub fn testbench(dp: &Datapath, design_sha256: &str) -> String {
     writeln!(t, "    always #5 clk = ~clk;\n").unwrap();
 
     // memories
-    writeln!(
-        t,
-        "    reg [{}:0] nl_mem [0:3*MAX_SPANS-1];\n    reg [{}:0] np_mem [0:3*MAX_SPANS-1];\n    \
-         reg [{}:0] len_mem [0:MAX_SPANS-1];",
-        iw - 1,
-        iw - 1,
-        lw - 1
-    )
-    .unwrap();
+    let input_mems: Vec<(&str, usize, u32)> = inputs
+        .iter()
+        .map(|words| (words[0].1, words.len(), words[0].2))
+        .collect();
+    for (mem, n, w) in &input_mems {
+        writeln!(
+            t,
+            "    reg [{}:0] {mem}_mem [0:{}-1];",
+            w - 1,
+            words(*n, "MAX_SPANS")
+        )
+        .unwrap();
+    }
+    writeln!(t, "    reg [{}:0] len_mem [0:MAX_SPANS-1];", lw - 1).unwrap();
     for f in &files {
-        let n = if f.per_pixel {
-            "3*MAX_PIXELS"
-        } else if f.each == 3 {
-            "3*MAX_SPANS"
-        } else {
-            "MAX_SPANS"
-        };
+        let n = words(
+            f.each,
+            if f.per_pixel {
+                "MAX_PIXELS"
+            } else {
+                "MAX_SPANS"
+            },
+        );
         writeln!(t, "    reg [{}:0] {}_mem [0:{n}-1];", f.width - 1, f.name).unwrap();
     }
     writeln!(
@@ -249,18 +247,15 @@ pub fn testbench(dp: &Datapath, design_sha256: &str) -> String {
         )
         .unwrap();
     };
-    read("nl", "3*spans");
-    read("np", "3*spans");
+    for (mem, n, _) in &input_mems {
+        read(mem, &words(*n, "spans"));
+    }
     read("len", "spans");
     for f in &files {
-        let words = if f.per_pixel {
-            "3*pixels"
-        } else if f.each == 3 {
-            "3*spans"
-        } else {
-            "spans"
-        };
-        read(f.name, words);
+        read(
+            f.name,
+            &words(f.each, if f.per_pixel { "pixels" } else { "spans" }),
+        );
     }
     writeln!(
         t,
@@ -270,20 +265,44 @@ pub fn testbench(dp: &Datapath, design_sha256: &str) -> String {
     .unwrap();
 
     // the edge: acceptance
-    t.push_str(
+    write!(
+        t,
         "    // at each edge: was the offered span accepted?\n    \
          always @(posedge clk) begin\n        edge_no = edge_no + 1;\n        \
          if (running && !rst && in_valid && in_ready) begin\n            \
-         check(9, k_in, \"accept edge\", accept_mem[k_in], edge_no);\n            \
+         check({}, k_in, \"accept edge\", accept_mem[k_in], edge_no);\n            \
          k_in = k_in + 1;\n        end\n    end\n\n",
-    );
+        idx("accept")
+    )
+    .unwrap();
     // between edges: compare what the edge produced, then offer the next span
     let mut cmp = String::new();
+    let mut pix_cmp = String::new();
     for (k, f) in files.iter().enumerate() {
-        if f.per_pixel || f.name == "accept" || f.name == "pix0" || f.name == "ovf" {
+        let Some(r) = f.reg else { continue };
+        if f.per_pixel {
+            // compared at the unit's output ports
+            let Some((ports, _)) = outputs.iter().find(|(_, o)| o.id == r.id) else {
+                continue;
+            };
+            for (c, (label, port)) in r.component_names(r.name).iter().zip(ports).enumerate() {
+                let at = match (f.each, c) {
+                    (1, _) => "pix".to_string(),
+                    (_, 0) => "3*pix".to_string(),
+                    _ => format!("3*pix+{c}"),
+                };
+                writeln!(
+                    pix_cmp,
+                    "            check({k}, k_out, \"{label}\", {}_mem[{at}], {port});",
+                    f.name
+                )
+                .unwrap();
+            }
             continue;
         }
-        let reg = format!("s_{}", f.name);
+        // compared in the shadow bank, where the setup stage left it
+        let Some(slot) = r.rtl.setup else { continue };
+        let reg = format!("s_{}", slot.names[0]);
         if f.each == 3 {
             for (c, a) in AXES.iter().enumerate() {
                 writeln!(
@@ -302,21 +321,31 @@ pub fn testbench(dp: &Datapath, design_sha256: &str) -> String {
             .unwrap();
         }
     }
+    let mut offer = String::new();
+    for words in &inputs {
+        let list: Vec<String> = words
+            .iter()
+            .enumerate()
+            .map(|(c, (port, mem, _))| match c {
+                0 => format!("{port} = {mem}_mem[{}*k_in];", words.len()),
+                _ => format!("{port} = {mem}_mem[{}*k_in+{c}];", words.len()),
+            })
+            .collect();
+        writeln!(offer, "            {}", list.join(" ")).unwrap();
+    }
     writeln!(
         t,
         "    always @(negedge clk) if (running) begin\n        \
          if (out_valid) begin\n            if (k_out >= spans) begin\n                \
          $display(\"the unit emits a pixel after the last span\");\n                \
-         failed = failed + 1;\n            end else begin\n            \
-         check(8, k_out, \"N_x\", n_mem[3*pix], n_x);\n            check(8, k_out, \"N_y\", n_mem[3*pix+1], n_y);\n            \
-         check(8, k_out, \"N_z\", n_mem[3*pix+2], n_z);\n            \
-         if (out_first) begin\n                check(10, k_out, \"pixel 0 edge\", pix0_mem[k_out], edge_no);\n\
+         failed = failed + 1;\n            end else begin\n\
+         {pix_cmp}            \
+         if (out_first) begin\n                check({pix0}, k_out, \"pixel 0 edge\", pix0_mem[k_out], edge_no);\n\
          {cmp}            end\n            \
-         if (out_last) begin\n                check(11, k_out, \"overflow flags\", ovf_mem[k_out], ovf);\n                \
+         if (out_last) begin\n                check({ovf}, k_out, \"overflow flags\", ovf_mem[k_out], ovf);\n                \
          k_out = k_out + 1;\n            end\n            pix = pix + 1;\n            end\n        end\n        \
-         rst = 1'b0;\n        if (k_in < spans) begin\n            in_valid = 1'b1;\n            \
-         nl_x = nl_mem[3*k_in]; nl_y = nl_mem[3*k_in+1]; nl_z = nl_mem[3*k_in+2];\n            \
-         np_x = np_mem[3*k_in]; np_y = np_mem[3*k_in+1]; np_z = np_mem[3*k_in+2];\n            \
+         rst = 1'b0;\n        if (k_in < spans) begin\n            in_valid = 1'b1;\n\
+         {offer}            \
          len = len_mem[k_in];\n        end else begin\n            in_valid = 1'b0;\n        end\n        \
          if (ending) begin\n            \
          if (busy) begin\n                $display(\"busy is high after the last span\");\n                \
@@ -324,7 +353,9 @@ pub fn testbench(dp: &Datapath, design_sha256: &str) -> String {
          if (k_out == spans) ending = 1'b1;\n        \
          if (edge_no > limit) begin\n            \
          $display(\"timeout: %0d of %0d spans done after %0d edges\", k_out, spans, edge_no);\n            \
-         failed = failed + 1;\n            summary;\n        end\n    end\n"
+         failed = failed + 1;\n            summary;\n        end\n    end\n",
+        pix0 = idx("pix0"),
+        ovf = idx("ovf"),
     )
     .unwrap();
 

@@ -9,7 +9,8 @@
 
 use super::net::{vrange, Net, Nets, Quantized};
 use super::{check_buildable, RtlError};
-use crate::config::{IterMethod, RegId, Sized, NREG};
+use crate::config::registers::{rtl_bank, Bank, Port, Role};
+use crate::config::{IterMethod, RegId, Register, Sized, NREG};
 use crate::datapath::SetupStep;
 use crate::fixed_point::{reciprocal_raw, Format, OverflowMode, Rounding};
 use crate::Datapath;
@@ -345,7 +346,7 @@ impl<'a> Design<'a> {
         let mut v = String::new();
         self.header(&mut v);
         self.ports(&mut v);
-        self.registers(&mut v, horner);
+        self.registers(&mut v);
         writeln!(v, "\n    // ---- control (crate::datapath: Timing)").unwrap();
         let sb = self.step_bits();
         writeln!(
@@ -375,8 +376,8 @@ impl<'a> Design<'a> {
             lit(sb, 0),
         )
         .unwrap();
-        for a in AXES {
-            writeln!(v, "    assign n_{a} = it_n_{a};").unwrap();
+        for (port, _) in self.ports_of(Port::Output) {
+            writeln!(v, "    assign {port} = it_{port};").unwrap();
         }
         self.dt_rom(&mut v);
         writeln!(
@@ -412,7 +413,7 @@ impl<'a> Design<'a> {
             )
             .unwrap();
         }
-        self.always(&mut v, horner, &seq, &load_arm, &adv_arm);
+        self.always(&mut v, &seq, &load_arm, &adv_arm);
         v.push_str("endmodule\n\n`default_nettype wire\n");
         v
     }
@@ -444,18 +445,17 @@ impl<'a> Design<'a> {
     }
 
     fn ports(&self, v: &mut String) {
-        let iw = self.w(RegId::In);
-        let nw = self.w(RegId::N);
         let mut p = vec![
             "    input  wire clk".to_string(),
             "    input  wire rst".into(),
             "    input  wire in_valid".into(),
             "    output wire in_ready".into(),
         ];
-        for side in ["nl", "np"] {
-            for a in AXES {
-                p.push(format!("    input  {} {side}_{a}", vrange("wire", iw)));
-            }
+        for (port, r) in self.ports_of(Port::Input) {
+            p.push(format!(
+                "    input  {} {port}",
+                vrange("wire", self.w(r.id))
+            ));
         }
         p.push(format!(
             "    input  {} len",
@@ -464,62 +464,81 @@ impl<'a> Design<'a> {
         p.push("    output wire out_valid".into());
         p.push("    output wire out_first".into());
         p.push("    output wire out_last".into());
-        for a in AXES {
-            p.push(format!("    output {} n_{a}", vrange("wire", nw)));
+        for (port, r) in self.ports_of(Port::Output) {
+            p.push(format!(
+                "    output {} {port}",
+                vrange("wire", self.w(r.id))
+            ));
         }
         p.push(format!("    output wire [{}:0] ovf", NREG - 1));
         p.push("    output wire busy".into());
         writeln!(v, "module spanshade_dp (\n{}\n);", p.join(",\n")).unwrap();
     }
 
-    /// (name, width, reset comment) of every register.
-    fn register_list(&self, horner: bool) -> Vec<(String, u32)> {
-        let mut r: Vec<(String, u32)> = Vec::new();
-        let vec3 = |r: &mut Vec<(String, u32)>, name: &str, w: u32| {
-            for a in AXES {
-                r.push((format!("{name}_{a}"), w));
-            }
-        };
-        vec3(&mut r, "s_nl", self.w(RegId::In));
-        vec3(&mut r, "s_np", self.w(RegId::In));
-        r.push(("s_len".into(), self.len_bits()));
-        r.push(("s_r".into(), self.w(RegId::R)));
-        r.push(("s_h".into(), self.w(RegId::H)));
-        vec3(&mut r, "s_s", self.w(RegId::S));
-        r.push(("s_dt".into(), self.w(RegId::Dt)));
-        vec3(&mut r, "s_g", self.w(RegId::G));
-        vec3(&mut r, "s_p", self.w(RegId::P));
-        vec3(&mut r, "s_q", self.w(RegId::Q));
-        vec3(&mut r, "s_w0", self.w(RegId::W));
-        vec3(&mut r, "s_d", self.w(RegId::D));
-        r.push(("s_ovf".into(), NREG as u32));
-        r.push(("step".into(), self.step_bits()));
-        r.push(("shadow_full".into(), 1));
-        r.push(("it_busy".into(), 1));
-        r.push(("it_len".into(), self.len_bits()));
-        r.push(("it_i".into(), self.counter_bits()));
-        if horner {
-            vec3(&mut r, "it_g", self.w(RegId::G));
-            vec3(&mut r, "it_p", self.w(RegId::P));
-            vec3(&mut r, "it_q", self.w(RegId::Q));
-            r.push(("it_dt".into(), self.w(RegId::Dt)));
-        } else {
-            vec3(&mut r, "it_w", self.w(RegId::W));
-            vec3(&mut r, "it_d", self.w(RegId::D));
-        }
-        vec3(&mut r, "it_n", self.w(RegId::N));
-        r.push(("it_ovf".into(), NREG as u32));
-        r
+    /// The table's registers of one RTL bank: (register, its Verilog name in the bank).
+    fn bank(&self, bank: Bank) -> Vec<(&'static Register, &'static str)> {
+        let cfg = self.dp.config();
+        rtl_bank(bank, &cfg.h, cfg.iter)
+            .into_iter()
+            .flat_map(|(r, slot)| slot.names.iter().map(move |n| (r, *n)))
+            .collect()
     }
 
-    fn registers(&self, v: &mut String, horner: bool) {
+    /// (name, width) of every register word: the setup stage's bank (the latched inputs and
+    /// their length first), the control state, the iteration stage's bank, from the register
+    /// table ([`crate::config::registers::Rtl`]).
+    fn register_list(&self) -> Vec<(String, u32)> {
+        let mut list: Vec<(String, u32)> = Vec::new();
+        let push = |list: &mut Vec<(String, u32)>, prefix: &str, r: &Register, name: &str| {
+            for c in r.component_names(&format!("{prefix}_{name}")) {
+                list.push((c, self.w(r.id)));
+            }
+        };
+        let (inputs, setup): (Vec<_>, Vec<_>) = self
+            .bank(Bank::Setup)
+            .into_iter()
+            .partition(|(r, _)| r.role == Role::Input);
+        for (r, name) in inputs {
+            push(&mut list, "s", r, name);
+        }
+        list.push(("s_len".into(), self.len_bits()));
+        for (r, name) in setup {
+            push(&mut list, "s", r, name);
+        }
+        list.push(("s_ovf".into(), NREG as u32));
+        list.push(("step".into(), self.step_bits()));
+        list.push(("shadow_full".into(), 1));
+        list.push(("it_busy".into(), 1));
+        list.push(("it_len".into(), self.len_bits()));
+        list.push(("it_i".into(), self.counter_bits()));
+        for (r, name) in self.bank(Bank::Iteration) {
+            push(&mut list, "it", r, name);
+        }
+        list.push(("it_ovf".into(), NREG as u32));
+        list
+    }
+
+    /// The register words that are ports of `dir`: (port name, register).
+    fn ports_of(&self, dir: Port) -> Vec<(String, &'static Register)> {
+        let bank = match dir {
+            Port::Output => Bank::Iteration,
+            _ => Bank::Setup,
+        };
+        self.bank(bank)
+            .into_iter()
+            .filter(|(r, _)| r.rtl.port == dir)
+            .flat_map(|(r, name)| r.component_names(name).into_iter().map(move |c| (c, r)))
+            .collect()
+    }
+
+    fn registers(&self, v: &mut String) {
         writeln!(
             v,
             "\n    // ---- registers (all reset to 0). s_*: the setup stage, which is also the\n    \
              // shadow bank; it_*: the iteration stage. step: 0 idle, k: setup step k next."
         )
         .unwrap();
-        for (name, w) in self.register_list(horner) {
+        for (name, w) in self.register_list() {
             writeln!(v, "    {} {name};", vrange("reg", w)).unwrap();
         }
     }
@@ -561,7 +580,7 @@ impl<'a> Design<'a> {
         .unwrap();
     }
 
-    fn always(&self, v: &mut String, horner: bool, seq: &str, load_arm: &str, adv_arm: &str) {
+    fn always(&self, v: &mut String, seq: &str, load_arm: &str, adv_arm: &str) {
         let sb = self.step_bits();
         let cb = self.counter_bits();
         writeln!(
@@ -570,7 +589,7 @@ impl<'a> Design<'a> {
         )
         .unwrap();
         v.push_str("    always @(posedge clk) begin\n        if (rst) begin\n");
-        for (name, w) in self.register_list(horner) {
+        for (name, w) in self.register_list() {
             writeln!(v, "            {name} <= {};", zeros(w)).unwrap();
         }
         v.push_str("        end else begin\n");
@@ -594,10 +613,8 @@ impl<'a> Design<'a> {
         )
         .unwrap();
         let mut latch = String::new();
-        for side in ["nl", "np"] {
-            for a in AXES {
-                writeln!(latch, "                s_{side}_{a} <= {side}_{a};").unwrap();
-            }
+        for (port, _) in self.ports_of(Port::Input) {
+            writeln!(latch, "                s_{port} <= {port};").unwrap();
         }
         writeln!(
             v,

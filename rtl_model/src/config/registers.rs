@@ -14,6 +14,10 @@
 //!
 //! Nothing else: `Formats` gets a slot and a TOML key, `--fmt`/`--vary` accept its name, the
 //! sweep gets its `fmt_` column, and golden sets, traces and `span` show it as its row says.
+//! The RTL (`back/`) declares and resets it in the banks its [`Rtl`] field names (`s_<name>`
+//! in the setup stage's bank, `it_<name>` in the iteration stage's), makes it a port if it is
+//! one, and its testbench reads and compares the golden file of the row; the Verilog that
+//! computes it is, like the model's, its arithmetic (`back/verilog.rs`, one arm per step).
 //! `tests/register_table.rs` holds every consumer's list against this table, so a consumer that
 //! misses a register fails there.
 //!
@@ -217,6 +221,75 @@ pub enum Golden {
     Pixels(&'static str),
 }
 
+/// Which way a register is a port of the RTL (`rtl_model::back`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Port {
+    None,
+    /// Input ports `<name>_<axis>` (one per [`Rtl::setup`] name), latched into `s_<name>`.
+    Input,
+    /// Output ports `<name>_<axis>`, driven by the iteration stage's `it_<name>`.
+    Output,
+}
+
+/// A register's place in one bank of the RTL: its Verilog names there (a register holding
+/// two values, like the input's Nl and Np, has two) and its position in that bank's
+/// declarations (gaps of 10, like [`Register::listing`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct RtlSlot {
+    pub names: &'static [&'static str],
+    pub at: u16,
+    /// The design points whose RTL has it in this bank.
+    pub when: Uses,
+}
+
+/// How the RTL (`rtl_model::back`) holds a register. The emitter declares, resets and
+/// records the registers of each bank from these rows; the arithmetic that computes them is
+/// the emitter's own, as it is the datapath's.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Rtl {
+    /// In the setup stage's bank, which is also the shadow bank: `s_<name>`.
+    pub setup: Option<RtlSlot>,
+    /// In the iteration stage: `it_<name>`.
+    pub iteration: Option<RtlSlot>,
+    pub port: Port,
+}
+
+impl Rtl {
+    /// Not a register of the RTL: a ROM constant or a wire.
+    pub const NONE: Rtl = Rtl {
+        setup: None,
+        iteration: None,
+        port: Port::None,
+    };
+}
+
+/// An [`RtlSlot`] every design point has.
+const fn at(at: u16, names: &'static [&'static str]) -> Option<RtlSlot> {
+    Some(RtlSlot {
+        names,
+        at,
+        when: Uses::Always,
+    })
+}
+
+/// An [`RtlSlot`] of the design points with iteration method `m` only.
+const fn at_iter(at: u16, names: &'static [&'static str], m: IterMethod) -> Option<RtlSlot> {
+    Some(RtlSlot {
+        names,
+        at,
+        when: Uses::Iter(m),
+    })
+}
+
+/// A register that is no port, in those banks.
+const fn banks(setup: Option<RtlSlot>, iteration: Option<RtlSlot>) -> Rtl {
+    Rtl {
+        setup,
+        iteration,
+        port: Port::None,
+    }
+}
+
 /// One register, as the table declares it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Register {
@@ -239,6 +312,8 @@ pub struct Register {
     pub listing: u16,
     /// Its position among the sweep's `fmt_` columns.
     pub csv: u16,
+    /// How the RTL holds it.
+    pub rtl: Rtl,
 }
 
 impl Register {
@@ -291,6 +366,7 @@ register_table! {
         frac: s(2, Guard::None),
         golden: Golden::Inputs([("nl.hex", "Nl"), ("np.hex", "Np")]),
         trace: None, listing: 0, csv: 60,
+        rtl: Rtl { setup: at(0, &["nl", "np"]), iteration: None, port: Port::Input },
     }
     /// r = Nl·Np.
     R "r" {
@@ -298,6 +374,7 @@ register_table! {
         frac: s(2, Guard::None),
         golden: Golden::Setup { file: "r.hex", name: "r" },
         trace: Some(TraceGroup::Setup), listing: 10, csv: 70,
+        rtl: banks(at(10, &["r"]), None),
     }
     /// h ≈ 1/sqrt(2(1 + r)) (signed: Horner's partial sums are negative).
     H "h" {
@@ -305,6 +382,7 @@ register_table! {
         frac: s(2, Guard::None),
         golden: Golden::Setup { file: "h.hex", name: "h" },
         trace: Some(TraceGroup::Setup), listing: 20, csv: 80,
+        rtl: banks(at(20, &["h"]), None),
     }
     /// The polynomial coefficients of h (a ROM).
     Coef "coef" {
@@ -312,6 +390,7 @@ register_table! {
         frac: s(1, Guard::None),
         golden: Golden::None,
         trace: None, listing: 45, csv: 90,
+        rtl: Rtl::NONE,
     }
     /// S = Nl + Np (3-vector).
     S "S" {
@@ -319,6 +398,7 @@ register_table! {
         frac: s(3, Guard::None),
         golden: Golden::None,
         trace: Some(TraceGroup::Setup), listing: 40, csv: 100,
+        rtl: banks(at(30, &["s"]), None),
     }
     /// The span's coefficient G (3-vector).
     G "G" {
@@ -326,6 +406,7 @@ register_table! {
         frac: s(3, Guard::None),
         golden: Golden::Setup { file: "g.hex", name: "G" },
         trace: Some(TraceGroup::Coefficients), listing: 50, csv: 30,
+        rtl: banks(at(50, &["g"]), at_iter(10, &["g"], IterMethod::Horner)),
     }
     /// The span's coefficient P (3-vector).
     P "P" {
@@ -333,6 +414,7 @@ register_table! {
         frac: s(3, Guard::None),
         golden: Golden::Setup { file: "p.hex", name: "P" },
         trace: Some(TraceGroup::Coefficients), listing: 60, csv: 40,
+        rtl: banks(at(60, &["p"]), at_iter(20, &["p"], IterMethod::Horner)),
     }
     /// The span's coefficient Q = Nl (3-vector).
     Q "Q" {
@@ -340,6 +422,7 @@ register_table! {
         frac: s(2, Guard::None),
         golden: Golden::Setup { file: "q.hex", name: "Q" },
         trace: Some(TraceGroup::Coefficients), listing: 70, csv: 50,
+        rtl: banks(at(70, &["q"]), at_iter(30, &["q"], IterMethod::Horner)),
     }
     /// Δt = 1/(len - 1) (from a reciprocal ROM).
     Dt "dt" {
@@ -347,6 +430,7 @@ register_table! {
         frac: FracRule { min_frac: MinFrac::StepOfLongestSpan, ..u(1) },
         golden: Golden::Setup { file: "dt.hex", name: "dt" },
         trace: Some(TraceGroup::Setup), listing: 30, csv: 110,
+        rtl: banks(at(40, &["dt"]), at_iter(40, &["dt"], IterMethod::Horner)),
     }
     /// The difference engine's first difference W (3-vector; W0 after setup).
     W "W" {
@@ -355,6 +439,7 @@ register_table! {
         frac: s(3, Guard::W),
         golden: Golden::Setup { file: "w0.hex", name: "W0" },
         trace: Some(TraceGroup::DifferenceEngine), listing: 80, csv: 10,
+        rtl: banks(at(80, &["w0"]), at_iter(50, &["w"], IterMethod::Fdiff)),
     }
     /// The difference engine's second difference D (3-vector, constant over a span).
     D "D" {
@@ -363,6 +448,7 @@ register_table! {
         frac: s(3, Guard::D),
         golden: Golden::Setup { file: "d.hex", name: "D" },
         trace: Some(TraceGroup::DifferenceEngine), listing: 90, csv: 20,
+        rtl: banks(at(90, &["d"]), at_iter(60, &["d"], IterMethod::Fdiff)),
     }
     /// The output N (3-vector; the accumulator of W, so it carries W's fraction bits).
     N "N" {
@@ -370,6 +456,7 @@ register_table! {
         frac: s(2, Guard::W),
         golden: Golden::Pixels("n.hex"),
         trace: Some(TraceGroup::Output), listing: 100, csv: 0,
+        rtl: Rtl { setup: None, iteration: at(70, &["n"]), port: Port::Output },
     }
     /// Horner iteration only: t = i·Δt.
     T "t" {
@@ -377,6 +464,7 @@ register_table! {
         frac: u(1),
         golden: Golden::None,
         trace: None, listing: 110, csv: 120,
+        rtl: Rtl::NONE,
     }
     /// Horner iteration only: A = G·t + P (3-vector).
     A "A" {
@@ -384,6 +472,7 @@ register_table! {
         frac: s(4, Guard::None),
         golden: Golden::None,
         trace: None, listing: 120, csv: 130,
+        rtl: Rtl::NONE,
     }
 }
 
@@ -448,6 +537,23 @@ const fn sorted(csv: bool) -> [RegId; NREG] {
         i += 1;
     }
     ids
+}
+
+/// The registers the RTL of design point (`h`, `iter`) holds in `bank`, in the order it
+/// declares them ([`RtlSlot::at`]), each with its slot there.
+pub fn rtl_bank(bank: Bank, h: &HMethod, iter: IterMethod) -> Vec<(&'static Register, RtlSlot)> {
+    let mut v: Vec<(&'static Register, RtlSlot)> = REGISTERS
+        .iter()
+        .filter_map(|r| {
+            let slot = match bank {
+                Bank::Setup => r.rtl.setup,
+                Bank::Iteration => r.rtl.iteration,
+            }?;
+            slot.when.by(h, iter).then_some((r, slot))
+        })
+        .collect();
+    v.sort_by_key(|(_, s)| s.at);
+    v
 }
 
 /// Every name, in table order, for messages and for serde.
