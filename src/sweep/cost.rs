@@ -1,51 +1,83 @@
-//! The cost of a design point, in bits.
+//! The cost of a design point in bits: one currency for all of its hardware, counted from the
+//! same descriptions the RTL is built from, so a new register, operator or ROM is costed by
+//! the row or entry that declares it:
+//! * **register bits**: every register the RTL holds, from the register table's banks
+//!   ([`rtl_bank`]: the setup stage's bank, which is also the shadow bank, and the iteration
+//!   stage's), each name × words × width; plus the control registers (span lengths, pixel
+//!   counter, setup step, overflow flags, the two valid bits);
+//! * **arithmetic bits** of every operator in [`intermediates`], per span (the setup stage) and
+//!   per pixel (the iteration stage) alike: an adder counts its wider aligned operand's width,
+//!   a w1×w2 multiplier its w1·w2 partial-product bits (an array multiplier is about that many
+//!   full adders);
+//! * **ROM bits** of every table in [`roms`] (the dt reciprocal ROM, the h coefficients).
 //!
-//! `cost_bits` = register bits + adder bits of the per-pixel loop, where:
-//! * **register bits** count every stored word at its width: the input latch (Nl, Np: 6 words),
-//!   r, h, S (3), the shadow bank (G, P, Q: 9 words; dt; and for `fdiff` W0 and D: 6 words),
-//!   the iteration stage (`fdiff`: W, D, N, 9 words; `horner`: G, P, Q, dt active copies and
-//!   N, 13 words), the pixel counter, and the h coefficient ROM (one word per coefficient);
-//! * **adder bits** of the per-pixel loop: `fdiff` has three adders N + W and three W + D, each
-//!   counted at the wider operand's width; `horner` has the multiply-adds t = i·dt,
-//!   A = G·t + P and N = A·t + Q, a w1×w2 multiplier counted as w1·w2 adder bits (an array
-//!   multiplier is about that many full adders) plus the addend's width.
-//!
-//! The setup stage's arithmetic is shared over a whole span and is not counted.
+//! Rounding increments and saturation muxes are not counted (a few bits per register). The
+//! `exact` h method has no hardware (no ROM, no h steps): its bits are the rest of the unit's.
+//! A real synthesis is `--cost gates|lut` (`crate::area`).
 
-use rtl_model::config::{DatapathConfig, IterMethod, RegId};
+use rtl_model::config::registers::{rtl_bank, Bank};
+use rtl_model::config::{intermediates, roms, DatapathConfig, Op, NREG};
+use rtl_model::Datapath;
 
-pub fn cost_bits(cfg: &DatapathConfig) -> u64 {
-    use RegId::*;
-    let w = |r: RegId| cfg.formats[r].width() as u64;
-    let coef_words = cfg.h.coefficients().map_or(0, |c| c.len() as u64);
-    let counter = cfg.counter_bits() as u64;
-    let common = 6 * w(In)
-        + w(R)
-        + w(H)
-        + 3 * w(S)
-        + 3 * (w(G) + w(P) + w(Q))
-        + w(Dt)
-        + counter
-        + coef_words * w(Coef);
-    match cfg.iter {
-        IterMethod::Fdiff => {
-            let regs = common + 3 * (w(W) + w(D)) + 3 * (w(W) + w(D) + w(N));
-            let adders = 3 * w(N).max(w(W)) + 3 * w(W).max(w(D));
-            regs + adders
-        }
-        IterMethod::Horner => {
-            let regs = common + 3 * (w(G) + w(P) + w(Q)) + w(Dt) + 3 * w(N);
-            let t_mul = counter * w(Dt);
-            let a_mac = 3 * (w(G) * w(T) + w(P));
-            let n_mac = 3 * (w(A) * w(T) + w(Q));
-            regs + t_mul + a_mac + n_mac
+/// The bits of a design point, by kind.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+pub struct Bits {
+    pub registers: u64,
+    /// The setup stage's operators (shared by a whole span).
+    pub setup_arith: u64,
+    /// The iteration stage's operators (one result per pixel).
+    pub pixel_arith: u64,
+    pub rom: u64,
+}
+
+impl Bits {
+    pub fn total(&self) -> u64 {
+        self.registers + self.setup_arith + self.pixel_arith + self.rom
+    }
+}
+
+/// Bits of an unsigned counter holding 0 ..= n (as the RTL sizes them).
+fn bits_for(n: u32) -> u64 {
+    (32 - n.leading_zeros()).max(1) as u64
+}
+
+/// The bits of `cfg`, by kind.
+pub fn bits(cfg: &DatapathConfig) -> Bits {
+    let mut b = Bits::default();
+    for bank in [Bank::Setup, Bank::Iteration] {
+        for (r, slot) in rtl_bank(bank, &cfg.h, cfg.iter) {
+            let words = (slot.names.len() * r.shape.words()) as u64;
+            b.registers += words * cfg.formats[r.id].width() as u64;
         }
     }
+    let latency = Datapath::new(cfg.clone()).map_or(0, |d| d.setup_latency());
+    let len = bits_for(cfg.max_len);
+    // s_len, it_len, it_i, step, s_ovf, it_ovf, shadow_full, it_busy
+    b.registers += 2 * len + cfg.counter_bits() as u64 + bits_for(latency) + 2 * NREG as u64 + 2;
+    for i in intermediates(cfg) {
+        let one = match i.op {
+            Op::Mul { a, b } => a as u64 * b as u64,
+            Op::Add { width } => width as u64,
+        };
+        if i.per_pixel() {
+            b.pixel_arith += one * i.copies as u64;
+        } else {
+            b.setup_arith += one * i.copies as u64;
+        }
+    }
+    b.rom = roms(cfg).iter().map(|r| r.bits()).sum();
+    b
+}
+
+/// The bits cost of `cfg` (the sum of [`bits`]).
+pub fn cost_bits(cfg: &DatapathConfig) -> u64 {
+    bits(cfg).total()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use rtl_model::config::IterMethod;
 
     #[test]
     fn more_bits_cost_more_and_horner_costs_its_multipliers() {
@@ -54,6 +86,57 @@ mod tests {
         assert!(cost_bits(&b) > cost_bits(&a));
         let mut h = a.clone();
         h.iter = IterMethod::Horner;
-        assert!(cost_bits(&h) > cost_bits(&a));
+        assert!(bits(&h).pixel_arith > 4 * bits(&a).pixel_arith);
+    }
+
+    /// The register bits are the RTL's: every `reg` the emitter declares (but the dt ROM's
+    /// combinational `reg`), summed over its widths.
+    #[test]
+    fn register_bits_are_the_rtls_registers() {
+        for (h, iter, frac) in [
+            ("cheb2", "fdiff", 10),
+            ("cheb3", "horner", 14),
+            ("poly:0.7,-0.3", "fdiff", 6),
+        ] {
+            let mut cfg = DatapathConfig::from_frac(frac, None, None, 64).unwrap();
+            cfg.max_len = 64;
+            cfg.h = h.parse().unwrap();
+            cfg.iter = iter.parse().unwrap();
+            let dp = Datapath::new(cfg.clone()).unwrap();
+            let mut rtl = 0u64;
+            for m in rtl_model::back::modules(&dp).unwrap() {
+                for line in m.text.lines() {
+                    let l = line.trim();
+                    let Some(decl) = l.strip_prefix("reg ") else {
+                        continue;
+                    };
+                    if decl.contains("dt_rom") {
+                        continue;
+                    }
+                    rtl += match decl.strip_prefix('[') {
+                        Some(r) => {
+                            let hi: u64 = r.split(':').next().unwrap().parse().unwrap();
+                            hi + 1
+                        }
+                        None => 1,
+                    };
+                }
+            }
+            assert_eq!(bits(&cfg).registers, rtl, "{h} {iter} frac {frac}");
+        }
+    }
+
+    #[test]
+    fn setup_hardware_and_roms_are_counted() {
+        let cfg = DatapathConfig::from_frac(12, None, None, 256).unwrap();
+        let b = bits(&cfg);
+        assert!(
+            b.setup_arith > b.pixel_arith,
+            "{b:?}: the setup stage has the multipliers"
+        );
+        let dt = cfg.formats[rtl_model::config::RegId::Dt].width() as u64 + 1;
+        let coef = cfg.h.coefficients().map_or(0, |c| c.len() as u64)
+            * cfg.formats[rtl_model::config::RegId::Coef].width() as u64;
+        assert_eq!(b.rom, 255 * dt + coef);
     }
 }

@@ -16,7 +16,7 @@ pub use h_method::{HMethod, HMethodError, CHEB2, CHEB3};
 pub use iter_method::{IterMethod, UnknownIterMethod};
 pub use reg::UnknownRegister;
 pub use registers::{RegId, Register, NREG, REGISTERS};
-pub use widths::{intermediates, Intermediate, Sized, RTL_MAX_WIDTH};
+pub use widths::{intermediates, roms, Intermediate, Op, Rom, Sized, RTL_MAX_WIDTH};
 
 use crate::fixed_point::{FormatError, OverflowMode, Rounding};
 use serde::{Deserialize, Serialize};

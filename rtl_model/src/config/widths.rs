@@ -161,36 +161,111 @@ impl Sized {
     }
 }
 
+/// The hardware that forms an intermediate (for the cost model: `crate::config::intermediates`
+/// lists every operator the RTL builds, with its operand widths).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Op {
+    /// A product of an `a`-bit and a `b`-bit signed word: an array of `a·b` partial-product
+    /// bits.
+    Mul { a: u32, b: u32 },
+    /// A sum or a difference: an adder as wide as its wider aligned operand.
+    Add { width: u32 },
+}
+
 /// One exact intermediate of the datapath, in the order of operations of `crate::datapath`.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Intermediate {
-    /// Stable identifier (the RTL names its wire after it).
+    /// Stable identifier (the RTL names its wire after it; `_x`, `_y`, `_z` when 3 copies).
     pub key: String,
     /// The setup step or iteration stage that forms it.
     pub stage: &'static str,
     /// What it computes.
     pub expr: String,
     pub size: Sized,
+    /// The operator that forms it.
+    pub op: Op,
+    /// How many of it the RTL builds: 3 for a vector's components, else 1.
+    pub copies: u32,
 }
+
+impl Intermediate {
+    /// Whether the setup stage (per span) or the iteration stage (per pixel) forms it.
+    pub fn per_pixel(&self) -> bool {
+        self.stage == PIXEL
+    }
+}
+
+/// The stage name of the per-pixel intermediates.
+pub const PIXEL: &str = "pixel";
 
 /// The widest intermediate the RTL emitter builds (the model's own exact arithmetic is 128-bit).
 pub const RTL_MAX_WIDTH: u32 = 128;
 
-/// Every exact intermediate of the design point, its signed width and binary point. The RTL
-/// emitter sizes its wires by the same rules ([`Sized`]); `spanshade config --widths` prints
-/// this table.
-pub fn intermediates(cfg: &DatapathConfig) -> Vec<Intermediate> {
-    let f = &cfg.formats;
-    let mut v = Vec::new();
-    let mut put = |key: &str, stage: &'static str, expr: &str, size: Sized| {
-        v.push(Intermediate {
+/// The list `intermediates` builds.
+struct List(Vec<Intermediate>);
+
+impl List {
+    fn put(
+        &mut self,
+        key: &str,
+        stage: &'static str,
+        expr: &str,
+        size: Sized,
+        op: Op,
+        copies: u32,
+    ) -> Sized {
+        self.0.push(Intermediate {
             key: key.to_string(),
             stage,
             expr: expr.to_string(),
             size,
+            op,
+            copies,
         });
         size
-    };
+    }
+    fn mul(
+        &mut self,
+        key: &str,
+        stage: &'static str,
+        expr: &str,
+        a: Sized,
+        b: Sized,
+        copies: u32,
+    ) -> Sized {
+        let op = Op::Mul {
+            a: a.width,
+            b: b.width,
+        };
+        self.put(key, stage, expr, a.times(b), op, copies)
+    }
+    fn add(
+        &mut self,
+        key: &str,
+        stage: &'static str,
+        expr: &str,
+        a: Sized,
+        b: Sized,
+        copies: u32,
+    ) -> Sized {
+        let (wa, wb, _) = a.aligned(b);
+        self.put(
+            key,
+            stage,
+            expr,
+            a.plus(b),
+            Op::Add { width: wa.max(wb) },
+            copies,
+        )
+    }
+}
+
+/// Every exact intermediate of the design point, its signed width and binary point, and the
+/// operator that forms it. The RTL emitter sizes its wires by the same rules ([`Sized`]);
+/// `spanshade config --widths` prints this table; the bits cost model counts its operators.
+pub fn intermediates(cfg: &DatapathConfig) -> Vec<Intermediate> {
+    let f = &cfg.formats;
+    let mut l = List(Vec::new());
     let (inp, r, h, coef, s, g, p, dt) = (
         Sized::of(f[RegId::In]),
         Sized::of(f[RegId::R]),
@@ -201,66 +276,75 @@ pub fn intermediates(cfg: &DatapathConfig) -> Vec<Intermediate> {
         Sized::of(f[RegId::P]),
         Sized::of(f[RegId::Dt]),
     );
-    let prod = put("rp", "prep", "Nl.c·Np.c (each component)", inp.times(inp));
-    let two = put("rs2", "prep", "Nl.x·Np.x + Nl.y·Np.y", prod.plus(prod));
-    put(
+    let prod = l.mul("rp", "prep", "Nl.c·Np.c (each component)", inp, inp, 3);
+    let two = l.add("rs2", "prep", "Nl.x·Np.x + Nl.y·Np.y", prod, prod, 1);
+    l.add(
         "rs3",
         "prep",
         "r exact: the whole dot product",
-        two.plus(prod),
+        two,
+        prod,
+        1,
     );
-    put("se", "prep", "Nl + Np (S exact)", inp.plus(inp));
+    l.add("se", "prep", "Nl + Np (S exact)", inp, inp, 3);
     if let Some(c) = cfg.h.coefficients() {
         let n = c.len() - 1;
         for j in 0..n {
             let acc = if j == 0 { coef } else { h };
             let what = if j == 0 { "c_n·r" } else { "h·r" };
-            let m = put(
+            let m = l.mul(
                 &format!("hm{j}"),
                 "h",
                 &format!("h step {}: {what}", j + 1),
-                acc.times(r),
+                acc,
+                r,
+                1,
             );
-            put(
+            l.add(
                 &format!("hs{j}"),
                 "h",
                 &format!("h step {}: {what} + c_{} (h exact)", j + 1, n - 1 - j),
-                m.plus(coef),
+                m,
+                coef,
+                1,
             );
         }
     }
-    let k = put(
+    let k = l.add(
         "k2",
         "G",
         "2 - 4h",
-        Sized::constant(2, 0).plus(h.scale_pow2(2)),
+        Sized::constant(2, 0),
+        h.scale_pow2(2),
+        1,
     );
-    put("ge", "G", "(2 - 4h)·S (G exact)", k.times(s));
-    let diff = put("pd", "PQ", "Np - Nl", inp.plus(inp));
-    put("pe", "PQ", "(Np - Nl) - G (P exact)", diff.plus(g));
-    let gdt = put("gdt", "W0D", "G·dt", g.times(dt));
-    let a = put("w0a", "W0D", "G·dt + P", gdt.plus(p));
-    put("w0e", "W0D", "(G·dt + P)·dt (W0 exact)", a.times(dt));
-    put(
+    l.mul("ge", "G", "(2 - 4h)·S (G exact)", k, s, 3);
+    let diff = l.add("pd", "PQ", "Np - Nl", inp, inp, 3);
+    l.add("pe", "PQ", "(Np - Nl) - G (P exact)", diff, g, 3);
+    let gdt = l.mul("gdt", "W0D", "G·dt", g, dt, 3);
+    let a = l.add("w0a", "W0D", "G·dt + P", gdt, p, 3);
+    l.mul("w0e", "W0D", "(G·dt + P)·dt (W0 exact)", a, dt, 3);
+    let de = gdt.times(dt).scale_pow2(1);
+    l.put(
         "de",
         "W0D",
         "2·(G·dt)·dt (D exact)",
-        gdt.times(dt).scale_pow2(1),
+        de,
+        Op::Mul {
+            a: gdt.width,
+            b: dt.width,
+        },
+        3,
     );
     match cfg.iter {
         IterMethod::Fdiff => {
-            put(
-                "nw",
-                "pixel",
-                "N + W",
-                Sized::of(f[RegId::N]).plus(Sized::of(f[RegId::W])),
+            let (n, w, d) = (
+                Sized::of(f[RegId::N]),
+                Sized::of(f[RegId::W]),
+                Sized::of(f[RegId::D]),
             );
-            put(
-                "wd",
-                "pixel",
-                "W + D",
-                Sized::of(f[RegId::W]).plus(Sized::of(f[RegId::D])),
-            );
+            l.add("nw", PIXEL, "N + W", n, w, 3);
+            l.add("wd", PIXEL, "W + D", w, d, 3);
         }
         IterMethod::Horner => {
             let i = Sized {
@@ -268,17 +352,55 @@ pub fn intermediates(cfg: &DatapathConfig) -> Vec<Intermediate> {
                 frac: 0,
             };
             let t = Sized::of(f[RegId::T]);
-            put("te", "pixel", "i·dt (t exact)", i.times(dt));
-            let gt = put("gt", "pixel", "G·t", g.times(t));
-            put("ae", "pixel", "G·t + P (A exact)", gt.plus(p));
-            let at = put("at", "pixel", "A·t", Sized::of(f[RegId::A]).times(t));
-            put(
+            l.mul("te", PIXEL, "i·dt (t exact)", i, dt, 1);
+            let gt = l.mul("gt", PIXEL, "G·t", g, t, 3);
+            l.add("ae", PIXEL, "G·t + P (A exact)", gt, p, 3);
+            let at = l.mul("at", PIXEL, "A·t", Sized::of(f[RegId::A]), t, 3);
+            l.add(
                 "ne",
-                "pixel",
+                PIXEL,
                 "A·t + Q (N exact)",
-                at.plus(Sized::of(f[RegId::Q])),
+                at,
+                Sized::of(f[RegId::Q]),
+                3,
             );
         }
+    }
+    l.0
+}
+
+/// A read-only memory of the datapath: `entries` words of `width` bits.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Rom {
+    pub name: &'static str,
+    /// What it holds.
+    pub what: &'static str,
+    pub entries: u64,
+    pub width: u32,
+}
+
+impl Rom {
+    pub fn bits(&self) -> u64 {
+        self.entries * self.width as u64
+    }
+}
+
+/// Every ROM the RTL builds for the design point: a unit that adds a table (a seed ROM)
+/// adds it here, and the bits cost model counts it.
+pub fn roms(cfg: &DatapathConfig) -> Vec<Rom> {
+    let mut v = vec![Rom {
+        name: "dt",
+        what: "{overflow, dt = 1/(len - 1)} for len 2 ..= max_len",
+        entries: cfg.max_len.saturating_sub(1) as u64,
+        width: cfg.formats[RegId::Dt].width() + 1,
+    }];
+    if let Some(c) = cfg.h.coefficients() {
+        v.push(Rom {
+            name: "coef",
+            what: "the coefficients of h",
+            entries: c.len() as u64,
+            width: cfg.formats[RegId::Coef].width(),
+        });
     }
     v
 }
