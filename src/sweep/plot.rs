@@ -202,7 +202,7 @@ fn panel<DB: DrawingBackend>(
         .build_cartesian_2d(x0..x1, (lo..hi).log_scale())?;
     chart
         .configure_mesh()
-        .x_desc("cost (register bits + per-pixel adder bits)")
+        .x_desc("cost bits (registers, adders, multiplier partial products, ROMs)")
         .y_desc(m.axis)
         .x_label_formatter(&|v| format!("{v:.0}"))
         .y_label_formatter(&|v| format!("{v:.0e}"))
