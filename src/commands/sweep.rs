@@ -2,18 +2,19 @@
 
 use crate::design::load_config;
 use crate::output::file::{check_writable, Incremental};
-use crate::output::stdout::{note, note_raw};
-use crate::output::{render, OutputFormat};
+use crate::output::stdout::{note, note_raw, stream};
+use crate::output::{render, render_to, OutputFormat};
 use crate::progress::Progress;
 use crate::search_args::{PoolArgs, TargetArgs, DEFAULT_TARGET_LSB8};
 use crate::sweep::answer::answer;
 use crate::sweep::axes::{first_repeat, parse_int_list, parse_name_list, Axes, Vary};
-use crate::sweep::row::{rows, PointResult, SweepRow, TableRow, Target};
+use crate::sweep::row::{mark_pareto, row, SweepRow, TableRow, Target};
 use crate::sweep::shard::{self, ShardHeader, ShardSpec, SweepDefinition};
 use crate::sweep::{engine, plot, EngineOptions};
 use crate::workload::args::WorkloadArgs;
 use anyhow::{anyhow, bail};
 use rtl_model::config::{DatapathConfig, HMethod};
+use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
@@ -251,6 +252,19 @@ pub fn render_rows(
     }
 }
 
+/// [`render_rows`] streamed into `w` (CSV and JSON row by row; a table is rendered whole).
+fn write_rows(
+    format: OutputFormat,
+    rows: &[SweepRow],
+    answer: &str,
+    w: &mut dyn Write,
+) -> anyhow::Result<()> {
+    match format {
+        OutputFormat::Table => Ok(w.write_all(&render_rows(format, rows, answer)?)?),
+        f => render_to(f, rows, w),
+    }
+}
+
 pub fn run(a: SweepArgs) -> anyhow::Result<()> {
     let plan = a.plan()?;
     let pool = a.pool.pool()?;
@@ -279,7 +293,9 @@ fn execute(a: &SweepArgs, plan: &SweepPlan) -> anyhow::Result<()> {
             progress.set(done)
         }
     };
-    let mut results: Vec<PointResult> = Vec::with_capacity(plan.points.len());
+    // A block's results become rows as soon as it is done (the results, with their
+    // accumulators and design points, are dropped): what is kept per design point is its row.
+    let mut rows: Vec<SweepRow> = Vec::with_capacity(plan.points.len());
     let mut partial = PartialOutput::new(a.output.as_deref(), a.format, plan)?;
     engine::run(
         &plan.points,
@@ -287,38 +303,38 @@ fn execute(a: &SweepArgs, plan: &SweepPlan) -> anyhow::Result<()> {
         opts,
         &on_progress,
         &mut |block| {
-            results.extend(block);
+            rows.extend(block.iter().map(|r| row(r, plan.target)));
             if span_count.is_none() {
-                progress.set(results.len() as u64);
+                progress.set(rows.len() as u64);
             }
-            partial.update(&results)
+            partial.update(&mut rows)
         },
     )?;
-    let results = results;
     progress.finish();
-    let rows = rows(&results, plan.target);
-    let (ans, bytes) = match &plan.shard {
-        Some(h) => (
-            format!(
-                "\nshard {}/{}: {} of {} design points; combine all {} with `spanshade merge`\n",
-                h.shard, h.of, h.rows, h.definition.points, h.of
-            ),
-            shard_bytes(a.format, h, &rows)?,
+    mark_pareto(&mut rows);
+    let rows = rows;
+    let ans = match &plan.shard {
+        Some(h) => format!(
+            "\nshard {}/{}: {} of {} design points; combine all {} with `spanshade merge`\n",
+            h.shard, h.of, h.rows, h.definition.points, h.of
         ),
-        None => {
-            let ans = answer(&rows, plan.target, &workload.describe());
-            let bytes = render_rows(a.format, &rows, &ans)?;
-            (ans, bytes)
+        None => answer(&rows, plan.target, &workload.describe()),
+    };
+    // CSV and JSON are streamed from the rows, never held whole beside them.
+    let write = |w: &mut dyn Write| -> anyhow::Result<()> {
+        match &plan.shard {
+            Some(h) => Ok(w.write_all(&shard_bytes(a.format, h, &rows)?)?),
+            None => write_rows(a.format, &rows, &ans, w),
         }
     };
     match partial.out {
         Some(out) => {
-            out.finish(&bytes)?;
+            out.finish_with(|w| write(w))?;
             if !a.quiet {
                 note_raw(&ans);
             }
         }
-        None => super::print_bytes(&bytes)?,
+        None => stream(write)?,
     }
     if a.format != OutputFormat::Table && a.output.is_none() && !a.quiet {
         note_raw(&ans);
@@ -352,7 +368,9 @@ impl<'a> PartialOutput<'a> {
         })
     }
 
-    fn update(&mut self, so_far: &[PointResult]) -> anyhow::Result<()> {
+    /// `so_far`'s Pareto marks are those among the rows so far after this (the final ones are
+    /// set when every row is in).
+    fn update(&mut self, so_far: &mut [SweepRow]) -> anyhow::Result<()> {
         let Some(out) = self.out.as_ref().filter(|o| o.partial().is_some()) else {
             return Ok(());
         };
@@ -360,15 +378,17 @@ impl<'a> PartialOutput<'a> {
             return Ok(());
         }
         let start = Instant::now();
-        let r = rows(so_far, self.plan.target);
-        let mut bytes = match &self.plan.shard {
-            Some(h) => shard_bytes(self.format, h, &r)?,
-            None => render_rows(self.format, &r, "")?,
-        };
-        if let (Some(h), OutputFormat::Csv) = (&self.plan.shard, self.format) {
-            bytes.truncate(bytes.len() - shard::csv_trailer(h).len());
+        mark_pareto(so_far);
+        match &self.plan.shard {
+            Some(h) => {
+                let mut bytes = shard_bytes(self.format, h, so_far)?;
+                if self.format == OutputFormat::Csv {
+                    bytes.truncate(bytes.len() - shard::csv_trailer(h).len());
+                }
+                out.update(&bytes)?;
+            }
+            None => out.update_with(|w| write_rows(self.format, so_far, "", w))?,
         }
-        out.update(&bytes)?;
         self.last = Instant::now();
         self.wait = Duration::from_millis(250).max(10 * start.elapsed());
         Ok(())

@@ -25,6 +25,7 @@
 //!   that is not a regular file (a device, a FIFO) gets no `.partial`: it is written once, at the
 //!   end.
 
+use super::recording::Recording;
 use std::ffi::OsString;
 use std::fs::{self, File, OpenOptions};
 use std::io::{self, BufWriter, Write};
@@ -379,9 +380,35 @@ impl Incremental {
         }
     }
 
+    /// [`update`](Self::update) by a function that streams the bytes (for results too large
+    /// to hold twice): `FILE.partial` is replaced only if it returns `Ok`.
+    pub fn update_with(
+        &self,
+        write: impl FnOnce(&mut dyn Write) -> anyhow::Result<()>,
+    ) -> anyhow::Result<()> {
+        match &self.partial {
+            Some(p) => stream_into(p, &self.flag, write),
+            None => Ok(()),
+        }
+    }
+
+    /// [`finish`](Self::finish) by a function that streams the bytes: FILE is replaced only if
+    /// it returns `Ok`.
+    pub fn finish_with(
+        self,
+        write: impl FnOnce(&mut dyn Write) -> anyhow::Result<()>,
+    ) -> anyhow::Result<()> {
+        stream_into(&self.path, &self.flag, write)?;
+        Ok(self.remove_partial()?)
+    }
+
     /// Write the finished output to FILE and remove `FILE.partial`.
     pub fn finish(self, bytes: &[u8]) -> Result<(), WriteError> {
         write_file(&self.path, &self.flag, bytes)?;
+        self.remove_partial()
+    }
+
+    fn remove_partial(&self) -> Result<(), WriteError> {
         if let Some(p) = &self.partial {
             match fs::remove_file(p) {
                 Err(e) if e.kind() != io::ErrorKind::NotFound => {
@@ -392,6 +419,22 @@ impl Incremental {
         }
         Ok(())
     }
+}
+
+/// A [`FileWriter`] to `path` fed by `write`, committed if it succeeds; a failed write is a
+/// [`WriteError`] naming the flag and the path, whatever the serializer made of it.
+fn stream_into(
+    path: &Path,
+    flag: &str,
+    write: impl FnOnce(&mut dyn Write) -> anyhow::Result<()>,
+) -> anyhow::Result<()> {
+    let mut w = Recording::new(FileWriter::create(path, flag)?);
+    match (write(&mut w).and_then(|()| Ok(w.flush()?)), w.failed.take()) {
+        (Ok(()), _) => {}
+        (Err(_), Some(e)) => return Err(err(flag, path, "cannot write")(e).into()),
+        (Err(e), None) => return Err(e),
+    }
+    Ok(w.into_inner().commit()?)
 }
 
 /// `FILE.partial` for FILE.

@@ -8,6 +8,7 @@ mod csv;
 pub mod file;
 pub mod flags;
 mod json;
+mod recording;
 pub mod stdout;
 mod table;
 
@@ -34,6 +35,22 @@ pub fn render<T: Serialize>(format: OutputFormat, rows: &[T]) -> anyhow::Result<
         OutputFormat::Csv => csv::CsvExporter.export(rows),
         OutputFormat::Json => json::JsonExporter.export(rows),
     }
+}
+
+/// The records in `format`, streamed into `w` (the same bytes as [`render`]): CSV and JSON
+/// row by row, without holding the output; a table needs every row first, so it is rendered
+/// whole.
+pub fn render_to<T: Serialize>(
+    format: OutputFormat,
+    rows: &[T],
+    w: &mut dyn std::io::Write,
+) -> anyhow::Result<()> {
+    match format {
+        OutputFormat::Table => w.write_all(&render(format, rows)?)?,
+        OutputFormat::Csv => csv::write(rows, w)?,
+        OutputFormat::Json => json::write(rows, w)?,
+    }
+    Ok(())
 }
 
 /// A float for a human: 6 significant digits, exponent form only when very small or large.

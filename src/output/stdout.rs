@@ -1,11 +1,12 @@
 //! The one way spanshade prints. Everything meant for stdout goes through [`print`] (or
-//! [`Stdout`] for a stream); notes and warnings go to stderr through [`note`].
+//! [`stream`]); notes and warnings go to stderr through [`note`].
 //!
 //! Policy: a closed pipe (`spanshade paper | head -1`) ends the program quietly with exit 0,
 //! as `SIGPIPE` would end a C tool; any other write error (a full disk, a closed descriptor)
 //! is one `Error:` line on stderr and a non-zero exit. `print!`/`println!`/`eprint!`/`eprintln!`
 //! are refused by clippy (`clippy.toml`) everywhere else.
 
+use super::recording::Recording;
 use std::io::{self, Write};
 
 /// Stdout could not be written (other than a closed pipe, which is [`is_closed_pipe`]).
@@ -19,6 +20,20 @@ pub fn print(bytes: &[u8]) -> Result<(), StdoutError> {
     out.write_all(bytes)
         .and_then(|()| out.flush())
         .map_err(StdoutError)
+}
+
+/// stdout as a stream, for output too large to hold: `write` gets a buffered writer, flushed
+/// at the end. The same policy as [`print`] (a failed write is a [`StdoutError`], a closed
+/// pipe among them: see [`is_closed_pipe`]).
+pub fn stream(write: impl FnOnce(&mut dyn Write) -> anyhow::Result<()>) -> anyhow::Result<()> {
+    let mut out = Recording::new(io::BufWriter::with_capacity(1 << 16, io::stdout().lock()));
+    let r = write(&mut out).and_then(|()| Ok(out.flush()?));
+    match (r, out.failed) {
+        (Ok(()), _) => Ok(()),
+        // the write error itself, whatever the layer above made of it
+        (Err(_), Some(e)) => Err(StdoutError(e).into()),
+        (Err(e), None) => Err(e),
+    }
 }
 
 /// [`print`] for text.

@@ -115,45 +115,51 @@ impl Target {
 
 /// The rows of these results, with the Pareto front and the target marks among them.
 pub fn rows(results: &[PointResult], target: Option<Target>) -> Vec<SweepRow> {
-    let pts: Vec<(u64, f64)> = results
-        .iter()
-        .map(|r| (r.cost_bits, r.stats.max_err_vec))
-        .collect();
-    let front = super::pareto::pareto_front(&pts);
-    results
-        .iter()
-        .zip(front)
-        .map(|(r, on_front)| {
-            let c = &r.point.cfg;
-            SweepRow {
-                config: format!("dp{:03}", r.point.index),
-                label: r.point.label.clone(),
-                formats: c.formats,
-                h: c.h.to_string(),
-                iter: c.iter.to_string(),
-                rounding: c.rounding.to_string(),
-                overflow: c.overflow.to_string(),
-                cost_bits: r.cost_bits,
-                max_err_vec: r.stats.max_err_vec,
-                mean_err_vec: r.stats.mean_err_vec,
-                rms_err_vec: r.stats.rms_err_vec,
-                p999_err_vec: r.stats.p999_err_vec,
-                max_err_ang_deg: r.stats.max_err_ang_deg,
-                max_err_len: r.stats.max_err_len,
-                max_err_lsb8: r.stats.max_err_lsb8(),
-                overflows: r.stats.overflow.total(),
-                overflow_regs: r.stats.overflow.summary(),
-                zero_n_pixels: r.stats.zero_n_pixels,
-                floor_max_err_vec: r.floor.max_err_vec,
-                floor_max_err_ang_deg: r.floor.max_err_ang_deg,
-                floor_max_err_lsb8: r.floor.max_err_lsb8(),
-                bound_err_vec: r.bound_err_vec,
-                pixels: r.stats.pixels,
-                pareto: on_front,
-                meets_target: target.map(|t| t.met_by(&r.stats)),
-            }
-        })
-        .collect()
+    let mut rows: Vec<SweepRow> = results.iter().map(|r| row(r, target)).collect();
+    mark_pareto(&mut rows);
+    rows
+}
+
+/// One result's row, its `pareto` mark not yet set (it depends on every other row:
+/// [`mark_pareto`]). A sweep keeps this, not the result, once a block is done.
+pub fn row(r: &PointResult, target: Option<Target>) -> SweepRow {
+    let c = &r.point.cfg;
+    SweepRow {
+        config: format!("dp{:03}", r.point.index),
+        label: r.point.label.clone(),
+        formats: c.formats,
+        h: c.h.to_string(),
+        iter: c.iter.to_string(),
+        rounding: c.rounding.to_string(),
+        overflow: c.overflow.to_string(),
+        cost_bits: r.cost_bits,
+        max_err_vec: r.stats.max_err_vec,
+        mean_err_vec: r.stats.mean_err_vec,
+        rms_err_vec: r.stats.rms_err_vec,
+        p999_err_vec: r.stats.p999_err_vec,
+        max_err_ang_deg: r.stats.max_err_ang_deg,
+        max_err_len: r.stats.max_err_len,
+        max_err_lsb8: r.stats.max_err_lsb8(),
+        overflows: r.stats.overflow.total(),
+        overflow_regs: r.stats.overflow.summary(),
+        zero_n_pixels: r.stats.zero_n_pixels,
+        floor_max_err_vec: r.floor.max_err_vec,
+        floor_max_err_ang_deg: r.floor.max_err_ang_deg,
+        floor_max_err_lsb8: r.floor.max_err_lsb8(),
+        bound_err_vec: r.bound_err_vec,
+        pixels: r.stats.pixels,
+        pareto: false,
+        meets_target: target.map(|t| t.met_by(&r.stats)),
+    }
+}
+
+/// Mark the Pareto front of cost against max error among `rows` (in place: every row's mark
+/// is rewritten).
+pub fn mark_pareto(rows: &mut [SweepRow]) {
+    let pts: Vec<(u64, f64)> = rows.iter().map(|r| (r.cost_bits, r.max_err_vec)).collect();
+    for (r, on_front) in rows.iter_mut().zip(super::pareto::pareto_front(&pts)) {
+        r.pareto = on_front;
+    }
 }
 
 /// The compact columns of the terminal table.
