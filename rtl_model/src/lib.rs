@@ -11,6 +11,7 @@
 //!   written. One implementation, two drivers: the clocked [`datapath::Simulator`] (a pure
 //!   next-state function, committed on each edge, with observers) and the batch driver
 //!   [`Datapath::run_span`] for sweeps.
+//! * [`units`]: shared hardware units (the reciprocal square root: seed ROM + Newton–Raphson).
 //!
 //! ```
 //! use rtl_model::{Datapath, DatapathConfig};
@@ -29,6 +30,7 @@ pub mod back;
 pub mod config;
 pub mod datapath;
 pub mod fixed_point;
+pub mod units;
 
 pub use config::DatapathConfig;
 pub use datapath::Datapath;

@@ -97,7 +97,45 @@ impl Ref<'_> {
         fit(rescale(v.0, v.1 - f.frac(), rnd), f, self.cfg.overflow)
     }
 
-    /// Every emitted pixel and the setup registers (r, h, G, P, Q, W0, D).
+    /// h by the rsqrt unit, from its documentation (`rtl_model::units::rsqrt`); `rs` gets the
+    /// unit's registers x, y0, y2, xy2, y.
+    fn rsqrt_h(&self, r: i128, rs: &mut [i128; 5]) -> i128 {
+        use RegId::*;
+        let u = self.cfg.h.rsqrt().unwrap();
+        let fx = self.fmt(RsX).frac();
+        let x = self.q(RsX, plus(V(2, 0), V(2 * r, self.fmt(R).frac())));
+        rs[0] = x;
+        if x <= 0 {
+            return self.fmt(H).max_raw();
+        }
+        // 1 <= m = x·4^-j < 4: the leading one of x at p, x in [2^(p-fx), 2^(p-fx+1))
+        let p = 127 - x.leading_zeros() as i32;
+        let j = (p - fx).div_euclid(2);
+        let m = V(x, fx + 2 * j);
+        let sb = u.seed_bits as i32;
+        let index = rescale(m.0, m.1 - (sb - 2), Rounding::Trunc);
+        let a = index as f64 * 2f64.powi(2 - sb);
+        let b = (index + 1) as f64 * 2f64.powi(2 - sb);
+        let seed = 2.0 / (a.sqrt() + b.sqrt());
+        let y0 = self.q_rnd(RsY0, f64_exact(seed), self.cfg.rounding);
+        rs[1] = y0;
+        let mut y = self.v(RsY0, y0);
+        if u.iters == 0 {
+            rs[4] = self.q(RsY, y);
+        }
+        for _ in 0..u.iters {
+            rs[2] = self.q(RsY2, times(y, y));
+            rs[3] = self.q(RsXy2, times(m, self.v(RsY2, rs[2])));
+            let t = minus(V(3, 0), self.v(RsXy2, rs[3]));
+            let ny = times(t, y);
+            rs[4] = self.q(RsY, V(ny.0, ny.1 + 1));
+            y = self.v(RsY, rs[4]);
+        }
+        self.q(H, V(rs[4], self.fmt(RsY).frac() + j))
+    }
+
+    /// Every emitted pixel and the setup registers (r, h, G, P, Q, W0, D, then the rsqrt
+    /// unit's x, y0, y2, xy2, y).
     fn run(&self, nl: [i128; 3], np: [i128; 3], len: u32) -> (Vec<[i128; 3]>, Vec<i128>) {
         use RegId::*;
         let inp = |x: i128| self.v(In, x);
@@ -120,7 +158,9 @@ impl Ref<'_> {
         } else {
             0
         };
+        let mut rs = [0i128; 5];
         let h = match self.cfg.h.coefficients() {
+            None if self.cfg.h.rsqrt().is_some() => self.rsqrt_h(r, &mut rs),
             None => {
                 let rf = r as f64 / 2f64.powi(self.fmt(R).frac());
                 let ideal = 1.0 / (2.0 * (1.0 + rf)).sqrt();
@@ -172,10 +212,11 @@ impl Ref<'_> {
             let gdtdt = times(gdt, dtv);
             d[c] = self.q(D, V(2 * gdtdt.0, gdtdt.1));
         }
-        let setup = vec![
+        let mut setup = vec![
             r, h, g[0], g[1], g[2], p[0], p[1], p[2], q[0], q[1], q[2], w[0], w[1], w[2], d[0],
             d[1], d[2],
         ];
+        setup.extend(rs);
         let mut out = Vec::new();
         match self.cfg.iter {
             IterMethod::Fdiff => {
@@ -224,11 +265,23 @@ fn design_point() -> impl Strategy<Value = DatapathConfig> {
             HMethod::Cheb2,
             HMethod::Cheb3,
             HMethod::Poly(vec![0.70, -0.29, 0.09]),
+            HMethod::Rsqrt {
+                seed_bits: 2,
+                iters: 0,
+            },
+            HMethod::Rsqrt {
+                seed_bits: 5,
+                iters: 1,
+            },
+            HMethod::Rsqrt {
+                seed_bits: 7,
+                iters: 3,
+            },
         ]),
         prop::sample::select(IterMethod::ALL.to_vec()),
         prop::sample::select(Rounding::ALL.to_vec()),
         prop::sample::select(OverflowMode::ALL.to_vec()),
-        prop::collection::vec((-3i32..=2, -2i32..=2), 14),
+        prop::collection::vec((-3i32..=2, -2i32..=2), rtl_model::config::NREG),
     )
         .prop_map(|(frac, max_len, h, iter, rounding, overflow, tweaks)| {
             let mut cfg = DatapathConfig::from_frac(frac, None, None, max_len).unwrap();
@@ -288,7 +341,8 @@ proptest! {
             prop_assert_eq!(&out, &want);
             let r = dp.run_setup(&s, 0);
             let got_setup = vec![r.r, r.h, r.g[0], r.g[1], r.g[2], r.p[0], r.p[1], r.p[2], r.q[0], r.q[1], r.q[2],
-                r.w0[0], r.w0[1], r.w0[2], r.d[0], r.d[1], r.d[2]];
+                r.w0[0], r.w0[1], r.w0[2], r.d[0], r.d[1], r.d[2],
+                r.rs.x, r.rs.y0, r.rs.y2, r.rs.xy2, r.rs.y];
             prop_assert_eq!(got_setup, want_setup);
         }
     }

@@ -52,7 +52,11 @@ fn outputs(dp: &Datapath, spans: &[SpanInput]) -> Vec<(u64, u64, u32)> {
 
 #[test]
 fn a_thousand_long_spans_stream_at_one_pixel_per_clock() {
-    for h in [HMethod::Exact, HMethod::Cheb2, HMethod::Cheb3] {
+    let rsqrt = HMethod::Rsqrt {
+        seed_bits: 6,
+        iters: 2,
+    };
+    for h in [HMethod::Exact, HMethod::Cheb2, HMethod::Cheb3, rsqrt] {
         let cfg = DatapathConfig {
             h,
             ..DatapathConfig::default()

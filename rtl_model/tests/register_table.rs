@@ -73,6 +73,20 @@ fn a_register_matters_exactly_where_its_row_says_it_is_used() {
         (HMethod::Cheb2, IterMethod::Fdiff),
         (HMethod::Exact, IterMethod::Horner),
         (HMethod::Cheb3, IterMethod::Horner),
+        (
+            HMethod::Rsqrt {
+                seed_bits: 6,
+                iters: 1,
+            },
+            IterMethod::Fdiff,
+        ),
+        (
+            HMethod::Rsqrt {
+                seed_bits: 4,
+                iters: 0,
+            },
+            IterMethod::Horner,
+        ),
     ];
     for (h, iter) in methods {
         let base = DatapathConfig {
@@ -107,4 +121,5 @@ fn a_register_matters_exactly_where_its_row_says_it_is_used() {
     }
     assert!(Uses::Iter(IterMethod::Horner).by(&HMethod::Exact, IterMethod::Horner));
     assert_eq!(RegId::Coef.reg().uses, Uses::PolynomialH);
+    assert_eq!(RegId::RsY2.reg().uses, Uses::RsqrtNewton);
 }

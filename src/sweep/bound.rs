@@ -37,6 +37,8 @@
 //! checked against its format — W up to its last update, one step past the last pixel, where
 //! W = δ·N'(1 + δ/2) — and where one may not fit, the bound is +∞ (an overflow voids the
 //! linear analysis; the measured overflow count says what happened).
+//!
+//! An `rsqrt:S,I` h has no bound here (+∞): its Newton steps' roundings are not analysed.
 
 use crate::reference::errors::errors_up_to;
 use rtl_model::config::{DatapathConfig, HMethod, IterMethod, RegId, NREG};
@@ -159,6 +161,10 @@ pub fn bound_err_vec(
     max_angle_deg: f64,
     max_len: u32,
 ) -> f64 {
+    if cfg.h.rsqrt().is_some() {
+        // The rsqrt unit's roundings are not analysed (yet): no bound rather than a wrong one.
+        return f64::INFINITY;
+    }
     let (ranges, worst) = analyse(cfg, env, max_angle_deg, max_len);
     if !worst.is_finite() || !ranges.all_fit(&cfg.formats) {
         return f64::INFINITY;

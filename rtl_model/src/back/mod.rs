@@ -29,6 +29,11 @@ pub enum RtlError {
     )]
     ExactH,
     #[error(
+        "h method `{0}`: the emitter does not build the rsqrt unit yet: \
+         use --h cheb2, --h cheb3 or --h poly:c0,c1,..."
+    )]
+    RsqrtH(String),
+    #[error(
         "intermediate `{expr}` ({stage}) needs {width} bits, more than the RTL's limit of \
          {RTL_MAX_WIDTH}: narrow those registers or bring their binary points closer"
     )]
@@ -50,6 +55,9 @@ pub fn check_buildable(dp: &Datapath) -> Result<(), RtlError> {
     let cfg = dp.config();
     if cfg.h == HMethod::Exact {
         return Err(RtlError::ExactH);
+    }
+    if cfg.h.rsqrt().is_some() {
+        return Err(RtlError::RsqrtH(cfg.h.to_string()));
     }
     if cfg.max_len > RTL_MAX_LEN {
         return Err(RtlError::MaxLen(cfg.max_len));

@@ -1,5 +1,6 @@
 //! How the setup stage gets h = 1/sqrt(2(1 + r)): the ideal value, or a polynomial in r.
 
+use crate::units::rsqrt::{Rsqrt, ITERS_RANGE, SEED_BITS_RANGE};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::str::FromStr;
@@ -9,7 +10,8 @@ pub const CHEB2: [f64; 3] = [0.705, -0.306, 0.103];
 /// The paper's 3rd-order Chebyshev fit on r ∈ [0, 1], ascending powers (c0 .. c3).
 pub const CHEB3: [f64; 4] = [0.707, -0.341, 0.193, -0.059];
 
-/// The h method. Text forms: `exact`, `cheb2`, `cheb3`, or `poly:c0,c1,...` (ascending powers).
+/// The h method. Text forms: `exact`, `cheb2`, `cheb3`, `poly:c0,c1,...` (ascending powers), or
+/// `rsqrt:S,I` (the modelled reciprocal square root unit).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(try_from = "String", into = "String")]
 pub enum HMethod {
@@ -19,6 +21,12 @@ pub enum HMethod {
     Cheb3,
     /// User coefficients, ascending powers of r (for example a minimax fit).
     Poly(Vec<f64>),
+    /// 1/sqrt(2(1 + r)) by the rsqrt unit (`crate::units::rsqrt`): a seed ROM of `seed_bits`
+    /// address bits, then `iters` Newton–Raphson steps.
+    Rsqrt {
+        seed_bits: u32,
+        iters: u32,
+    },
 }
 
 impl HMethod {
@@ -29,16 +37,32 @@ impl HMethod {
             HMethod::Cheb2 => Some(&CHEB2),
             HMethod::Cheb3 => Some(&CHEB3),
             HMethod::Poly(c) => Some(c),
+            HMethod::Rsqrt { .. } => None,
         }
     }
 
-    /// Horner steps the setup stage spends on h (one clock each; `exact` takes one clock).
+    /// The rsqrt unit's parameters, for `rsqrt:S,I`.
+    pub fn rsqrt(&self) -> Option<Rsqrt> {
+        match *self {
+            HMethod::Rsqrt { seed_bits, iters } => Some(Rsqrt { seed_bits, iters }),
+            _ => None,
+        }
+    }
+
+    /// Clocks the setup stage spends on h: one per Horner step; `exact` takes one; the rsqrt
+    /// unit one for its seed and one per Newton step.
     pub fn steps(&self) -> usize {
+        if let Some(u) = self.rsqrt() {
+            return 1 + u.iters as usize;
+        }
         self.coefficients().map_or(1, |c| c.len() - 1).max(1)
     }
 
     /// h of r in f64: the float algorithm's h.
     pub fn eval_f64(&self, r: f64) -> f64 {
+        if let Some(u) = self.rsqrt() {
+            return u.eval_f64(2.0 * (1.0 + r));
+        }
         match self.coefficients() {
             None => 1.0 / (2.0 * (1.0 + r)).sqrt(),
             Some(c) => c.iter().rev().fold(0.0, |acc, &ck| acc * r + ck),
@@ -49,9 +73,17 @@ impl HMethod {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum HMethodError {
     #[error(
-        "unknown h method `{0}`: expected exact, cheb2, cheb3 or poly:c0,c1,... (ascending powers)"
+        "unknown h method `{0}`: expected exact, cheb2, cheb3, poly:c0,c1,... (ascending powers) \
+         or rsqrt:SEED_BITS,ITERS"
     )]
     Unknown(String),
+    #[error(
+        "h method `{0}`: rsqrt takes SEED_BITS,ITERS, seed bits {s0} to {s1} and Newton steps \
+         {i0} to {i1} (e.g. rsqrt:6,1)",
+        s0 = SEED_BITS_RANGE.start(), s1 = SEED_BITS_RANGE.end(),
+        i0 = ITERS_RANGE.start(), i1 = ITERS_RANGE.end()
+    )]
+    BadRsqrt(String),
     #[error("h method `{0}`: a polynomial needs 2 to 8 finite coefficients")]
     BadPoly(String),
 }
@@ -65,6 +97,16 @@ impl FromStr for HMethod {
             "cheb2" => return Ok(HMethod::Cheb2),
             "cheb3" => return Ok(HMethod::Cheb3),
             _ => {}
+        }
+        if let Some(args) = t.strip_prefix("rsqrt:") {
+            let bad = || HMethodError::BadRsqrt(s.to_string());
+            let (a, b) = args.split_once(',').ok_or_else(bad)?;
+            let seed_bits: u32 = a.trim().parse().map_err(|_| bad())?;
+            let iters: u32 = b.trim().parse().map_err(|_| bad())?;
+            if !SEED_BITS_RANGE.contains(&seed_bits) || !ITERS_RANGE.contains(&iters) {
+                return Err(bad());
+            }
+            return Ok(HMethod::Rsqrt { seed_bits, iters });
         }
         let Some(list) = t.strip_prefix("poly:") else {
             return Err(HMethodError::Unknown(s.to_string()));
@@ -90,6 +132,7 @@ impl fmt::Display for HMethod {
                 let list: Vec<String> = c.iter().map(|v| v.to_string()).collect();
                 write!(f, "poly:{}", list.join(","))
             }
+            HMethod::Rsqrt { seed_bits, iters } => write!(f, "rsqrt:{seed_bits},{iters}"),
         }
     }
 }
@@ -118,12 +161,37 @@ mod tests {
             HMethod::Cheb2,
             HMethod::Cheb3,
             HMethod::Poly(vec![0.7, -0.3, 0.1]),
+            HMethod::Rsqrt {
+                seed_bits: 6,
+                iters: 1,
+            },
         ] {
             assert_eq!(h.to_string().parse::<HMethod>().unwrap(), h);
         }
         assert!("cheb4".parse::<HMethod>().is_err());
         assert!("poly:1".parse::<HMethod>().is_err());
         assert!("poly:1,x".parse::<HMethod>().is_err());
+        for bad in [
+            "rsqrt:",
+            "rsqrt:6",
+            "rsqrt:1,1",
+            "rsqrt:13,1",
+            "rsqrt:6,5",
+            "rsqrt:6,x",
+        ] {
+            let e = bad.parse::<HMethod>().unwrap_err();
+            assert!(matches!(e, HMethodError::BadRsqrt(_)), "{bad}");
+            assert!(e.to_string().contains("seed bits 2 to 12"), "{e}");
+        }
+        assert_eq!(
+            " rsqrt: 8 , 2".parse::<HMethod>().unwrap().rsqrt(),
+            Some(Rsqrt {
+                seed_bits: 8,
+                iters: 2
+            })
+        );
+        assert_eq!("rsqrt:6,0".parse::<HMethod>().unwrap().steps(), 1);
+        assert_eq!("rsqrt:6,3".parse::<HMethod>().unwrap().steps(), 4);
     }
 
     #[test]
@@ -131,5 +199,15 @@ mod tests {
         assert!((HMethod::Cheb3.eval_f64(1.0) - 0.5).abs() < 1e-3);
         assert!((HMethod::Cheb2.eval_f64(0.0) - 0.5f64.sqrt()).abs() < 3e-3);
         assert_eq!(HMethod::Exact.eval_f64(1.0), 0.5);
+        let rs = HMethod::Rsqrt {
+            seed_bits: 8,
+            iters: 2,
+        };
+        for r in [-0.4, 0.0, 0.3, 0.99, 1.0] {
+            assert!(
+                (rs.eval_f64(r) - HMethod::Exact.eval_f64(r)).abs() < 1e-9,
+                "{r}"
+            );
+        }
     }
 }

@@ -40,7 +40,8 @@ mod tests {
         let e = "Z".parse::<RegId>().unwrap_err().to_string();
         assert_eq!(
             e,
-            "unknown register `Z`: expected one of in, r, h, coef, S, G, P, Q, dt, W, D, N, t, A"
+            "unknown register `Z`: expected one of in, r, h, coef, S, G, P, Q, dt, W, D, N, t, A, \
+             rs_x, rs_y0, rs_y2, rs_xy2, rs_y"
         );
     }
 }

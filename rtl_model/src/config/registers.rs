@@ -85,6 +85,11 @@ pub enum Uses {
     PolynomialH,
     /// Only that iteration method.
     Iter(IterMethod),
+    /// Only a design point with the rsqrt unit (`crate::units::rsqrt`): today the `rsqrt:S,I`
+    /// h method.
+    RsqrtUnit,
+    /// Only a design point whose rsqrt unit takes at least one Newton step.
+    RsqrtNewton,
 }
 
 impl Uses {
@@ -93,6 +98,8 @@ impl Uses {
             Uses::Always => true,
             Uses::PolynomialH => h.coefficients().is_some(),
             Uses::Iter(m) => m == iter,
+            Uses::RsqrtUnit => h.rsqrt().is_some(),
+            Uses::RsqrtNewton => h.rsqrt().is_some_and(|u| u.iters >= 1),
         }
     }
 }
@@ -159,6 +166,8 @@ pub enum Bank {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum TraceGroup {
     Setup,
+    /// The rsqrt unit's registers (`crate::units::rsqrt`).
+    Rsqrt,
     Coefficients,
     DifferenceEngine,
     Output,
@@ -166,8 +175,9 @@ pub enum TraceGroup {
 
 impl TraceGroup {
     /// In trace order.
-    pub const ALL: [TraceGroup; 4] = [
+    pub const ALL: [TraceGroup; 5] = [
         TraceGroup::Setup,
+        TraceGroup::Rsqrt,
         TraceGroup::Coefficients,
         TraceGroup::DifferenceEngine,
         TraceGroup::Output,
@@ -176,7 +186,7 @@ impl TraceGroup {
     /// The VCD scope (module) of its signals.
     pub const fn scope(self) -> &'static str {
         match self {
-            TraceGroup::Setup => "setup",
+            TraceGroup::Setup | TraceGroup::Rsqrt => "setup",
             TraceGroup::Coefficients => "coefficients",
             TraceGroup::DifferenceEngine | TraceGroup::Output => "iteration",
         }
@@ -186,6 +196,7 @@ impl TraceGroup {
     pub const fn title(self) -> &'static str {
         match self {
             TraceGroup::Setup => "setup",
+            TraceGroup::Rsqrt => "rsqrt unit",
             TraceGroup::Coefficients => "coefficients",
             TraceGroup::DifferenceEngine => "difference engine",
             TraceGroup::Output => "output",
@@ -195,7 +206,7 @@ impl TraceGroup {
     /// Where its values are read: the setup registers, or the iteration stage's.
     pub const fn bank(self) -> Bank {
         match self {
-            TraceGroup::Setup | TraceGroup::Coefficients => Bank::Setup,
+            TraceGroup::Setup | TraceGroup::Rsqrt | TraceGroup::Coefficients => Bank::Setup,
             TraceGroup::DifferenceEngine | TraceGroup::Output => Bank::Iteration,
         }
     }
@@ -384,6 +395,42 @@ register_table! {
         frac: s(4, Guard::None),
         golden: Golden::None,
         trace: None, listing: 120, csv: 130,
+    }
+    /// The rsqrt unit's input x (for h: 2(1 + r)); `crate::units::rsqrt` has the unit's
+    /// algorithm. The unit's five registers are one set, reused by every Newton step.
+    RsX "rs_x" {
+        role: Role::Setup, shape: Shape::Scalar, uses: Uses::RsqrtUnit, reset: 0,
+        frac: u(3),
+        golden: Golden::Setup { file: "rs_x.hex", name: "rs_x" },
+        trace: Some(TraceGroup::Rsqrt), listing: 21, csv: 81,
+    }
+    /// The rsqrt unit's seed, read from its ROM (1/sqrt of the normalised x, in (1/2, 1]).
+    RsY0 "rs_y0" {
+        role: Role::Setup, shape: Shape::Scalar, uses: Uses::RsqrtUnit, reset: 0,
+        frac: u(1),
+        golden: Golden::Setup { file: "rs_y0.hex", name: "rs_y0" },
+        trace: Some(TraceGroup::Rsqrt), listing: 22, csv: 82,
+    }
+    /// The rsqrt unit's y² (of the last Newton step).
+    RsY2 "rs_y2" {
+        role: Role::Setup, shape: Shape::Scalar, uses: Uses::RsqrtNewton, reset: 0,
+        frac: u(1),
+        golden: Golden::Setup { file: "rs_y2.hex", name: "rs_y2" },
+        trace: Some(TraceGroup::Rsqrt), listing: 23, csv: 83,
+    }
+    /// The rsqrt unit's m·y² (of the last Newton step; ≈ 1).
+    RsXy2 "rs_xy2" {
+        role: Role::Setup, shape: Shape::Scalar, uses: Uses::RsqrtNewton, reset: 0,
+        frac: u(2),
+        golden: Golden::Setup { file: "rs_xy2.hex", name: "rs_xy2" },
+        trace: Some(TraceGroup::Rsqrt), listing: 24, csv: 84,
+    }
+    /// The rsqrt unit's result y ≈ 1/sqrt(m), before the output shift by j.
+    RsY "rs_y" {
+        role: Role::Setup, shape: Shape::Scalar, uses: Uses::RsqrtUnit, reset: 0,
+        frac: u(1),
+        golden: Golden::Setup { file: "rs_y.hex", name: "rs_y" },
+        trace: Some(TraceGroup::Rsqrt), listing: 25, csv: 85,
     }
 }
 

@@ -6,6 +6,7 @@
 
 use super::{ConfigError, DatapathConfig, IterMethod, RegId};
 use crate::fixed_point::Format;
+use crate::units::RsqrtUnit;
 
 #[derive(Clone, Copy)]
 struct Bits {
@@ -68,6 +69,18 @@ pub fn check(cfg: &DatapathConfig) -> Result<(), ConfigError> {
     if cfg.h.coefficients().is_some() {
         fits("h = c·r + c (first Horner step)", add(mul(coef, r), coef))?;
         fits("h = h·r + c", add(mul(h, r), coef))?;
+    }
+    if let Some(u) = cfg.h.rsqrt() {
+        fits("x = 2 + 2r", add(Bits { mag: 2, frac: 0 }, r))?;
+        let unit = RsqrtUnit::new(u, f, cfg.rounding, cfg.overflow);
+        for (_, expr, size) in unit.intermediates() {
+            if size.width > 128 {
+                return Err(ConfigError::TooWide {
+                    op: expr,
+                    bits: size.width,
+                });
+            }
+        }
     }
     fits("S = Nl + Np", add(inp, inp))?;
     let four_h = Bits {
@@ -227,6 +240,17 @@ pub fn intermediates(cfg: &DatapathConfig) -> Vec<Intermediate> {
                 &format!("h step {}: {what} + c_{} (h exact)", j + 1, n - 1 - j),
                 m.plus(coef),
             );
+        }
+    }
+    if let Some(u) = cfg.h.rsqrt() {
+        put(
+            "rsx",
+            "h",
+            "2 + 2r (x exact)",
+            Sized::constant(2, 0).plus(r.scale_pow2(1)),
+        );
+        for (key, expr, size) in RsqrtUnit::new(u, f, cfg.rounding, cfg.overflow).intermediates() {
+            put(key, "h", expr, size);
         }
     }
     let k = put(

@@ -29,6 +29,12 @@
 //!    rounding mode (a software reference with no hardware: `crate::back` refuses it); where
 //!    `1 + r <= 0` the ideal value is infinite: `h` takes its format's
 //!    largest value under either overflow mode, and the overflow is counted.
+//!    For `rsqrt:S,I` h, the rsqrt unit ([`crate::units::rsqrt`], whose page specifies it)
+//!    computes 1/sqrt(x) of `x = 2 + 2r` (exact), rounded into `rs_x`: step 1 normalises x and
+//!    reads the seed ROM (S address bits), steps 2 ..= I + 1 are its Newton–Raphson steps, one
+//!    clock each, and the last of these `1 + I` steps writes `h = q_h(rs_y·2^-j)`. Where
+//!    `rs_x <= 0` (r <= −1) the result is infinite: an `rs_x` overflow is counted, and `h` takes
+//!    its format's largest value with an `h` overflow, as for `exact`.
 //! 3. **G**: `G = q_G((2 - 4h)·S)` (2 - 4h is exact: a shift and a subtraction).
 //! 4. **P, Q**: `P = q_P((Np - Nl) - G)`; `Q = q_Q(Nl)`.
 //! 5. **W0, D**: with the exact product `G·dt` (not rounded), `W0 = q_W((G·dt + P)·dt)` and
@@ -51,14 +57,16 @@
 //!
 //! # Reset
 //! `rst` is synchronous and active high: an edge with `rst` high clears **every** register to
-//! 0 — the setup registers (Nl, Np, len, r, h, S, dt, G, P, Q, W0, D and their overflow flags),
+//! 0 — the setup registers (Nl, Np, len, r, h, S, dt, G, P, Q, W0, D, the rsqrt unit's and
+//! their overflow flags),
 //! the step counter (0: setup idle), the shadow-bank-full flag, the iteration registers (the
 //! active bank, W, D, N, the pixel counter, the busy flag and the overflow flags). During a
 //! cycle with `rst` high, `in_ready` is low (no span is taken at a reset edge). After the
 //! reset edge `out_valid` is low and `in_ready` is high: the unit is empty.
 //!
 //! # Timing
-//! Setup takes `L = 4 + (h steps)` clocks: 5 for `exact`, 6 for `cheb2`, 7 for `cheb3`. Setup
+//! Setup takes `L = 4 + (h steps)` clocks: 5 for `exact`, 6 for `cheb2`, 7 for `cheb3`,
+//! `5 + I` for `rsqrt:S,I`. Setup
 //! step k of a span accepted at edge `e` runs at edge `e + k`; after edge `e + L` the shadow
 //! bank is full. The bank is loaded into the iteration stage on the first edge at which the
 //! iteration stage is empty or holds its span's **last** pixel, so pixel 0 of span s is in N
@@ -80,7 +88,7 @@
 //!   or the iteration stage busy ([`Regs::unit_busy`]). Low after the reset edge and one edge
 //!   after the last pixel of the last span.
 //! * `ovf`: one sticky flag per register, bit k for register `RegId::ALL[k]` (in, r, h, coef,
-//!   S, G, P, Q, dt, W, D, N, t, A). The setup stage's flags are cleared when it accepts a span
+//!   S, G, P, Q, dt, W, D, N, t, A, rs_x, rs_y0, rs_y2, rs_xy2, rs_y). The setup stage's flags are cleared when it accepts a span
 //!   and set by every quantization of its steps that overflows (`coef` at the first h step if
 //!   a coefficient overflowed, `dt` when the ROM entry did); when the bank is loaded, the
 //!   output flags **are replaced** by the span's setup flags ORed with pixel 0's, then collect
@@ -120,6 +128,7 @@ pub use span::{SpanError, SpanInput, Vec3Raw};
 
 use crate::config::{ConfigError, DatapathConfig, RegId, NREG};
 use crate::fixed_point::{quantize_raw, Exact, Format, Fx, OverflowMode, Rounding};
+use crate::units::RsqrtUnit;
 
 /// A setup clock.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -154,6 +163,8 @@ pub struct Datapath {
     /// Polynomial coefficients of h, raw in `coef`, ascending powers (empty for exact h).
     coef: Vec<i128>,
     coef_overflows: u32,
+    /// The rsqrt unit of `rsqrt:S,I` h (its seed ROM built for this design point).
+    rsqrt: Option<RsqrtUnit>,
     schedule: Vec<SetupStep>,
     /// The fdiff loop's adders: N + W into N, W + D into W.
     add_nw: adder::Adder,
@@ -176,6 +187,10 @@ impl Datapath {
             coef.push(x.raw());
             coef_overflows += o as u32;
         }
+        let rsqrt = cfg
+            .h
+            .rsqrt()
+            .map(|u| RsqrtUnit::new(u, &cfg.formats, cfg.rounding, cfg.overflow));
         let mut schedule = vec![SetupStep::Prep];
         schedule.extend((0..cfg.h.steps()).map(SetupStep::H));
         schedule.extend([SetupStep::G, SetupStep::PQ, SetupStep::Diff]);
@@ -192,10 +207,12 @@ impl Datapath {
             fmt,
             coef,
             coef_overflows,
+            rsqrt,
             schedule,
             setup64: false,
         };
-        dp.setup64 = dp.setup_fits_i64();
+        // The narrow path knows the polynomial and exact h only: rsqrt h takes the general one.
+        dp.setup64 = dp.setup_fits_i64() && dp.rsqrt.is_none();
         Ok(dp)
     }
 
@@ -225,6 +242,11 @@ impl Datapath {
     /// The raw coefficients of h in `coef` (ascending powers), and how many overflowed.
     pub fn coefficients(&self) -> (&[i128], u32) {
         (&self.coef, self.coef_overflows)
+    }
+
+    /// The rsqrt unit (with its seed ROM), for an `rsqrt:S,I` h.
+    pub fn rsqrt_unit(&self) -> Option<&RsqrtUnit> {
+        self.rsqrt.as_ref()
     }
 
     /// The span-relative cycle of pixel `i`.

@@ -3,6 +3,7 @@
 use super::overflow::SpanOverflow;
 use super::span::{SpanInput, Vec3Raw};
 use crate::config::RegId;
+use crate::units::RsqrtRegs;
 use std::slice::from_ref;
 
 /// The setup stage's registers. They are also the shadow coefficient bank: when setup is done
@@ -24,6 +25,8 @@ pub struct SetupRegs {
     /// W0, in W's format.
     pub w0: Vec3Raw,
     pub d: Vec3Raw,
+    /// The rsqrt unit's registers (all 0 where the design point has no unit).
+    pub rs: RsqrtRegs,
     pub ovf: SpanOverflow,
 }
 
@@ -61,6 +64,11 @@ impl SetupRegs {
             RegId::Q => &self.q,
             RegId::W => &self.w0,
             RegId::D => &self.d,
+            RegId::RsX => from_ref(&self.rs.x),
+            RegId::RsY0 => from_ref(&self.rs.y0),
+            RegId::RsY2 => from_ref(&self.rs.y2),
+            RegId::RsXy2 => from_ref(&self.rs.xy2),
+            RegId::RsY => from_ref(&self.rs.y),
             RegId::In | RegId::Coef | RegId::N | RegId::T | RegId::A => return None,
         })
     }
@@ -95,9 +103,18 @@ impl IterRegs {
             RegId::W => &self.w,
             RegId::D => &self.d,
             RegId::N => &self.n,
-            RegId::In | RegId::R | RegId::H | RegId::Coef | RegId::S | RegId::T | RegId::A => {
-                return None
-            }
+            RegId::In
+            | RegId::R
+            | RegId::H
+            | RegId::Coef
+            | RegId::S
+            | RegId::T
+            | RegId::A
+            | RegId::RsX
+            | RegId::RsY0
+            | RegId::RsY2
+            | RegId::RsXy2
+            | RegId::RsY => return None,
         })
     }
 }

@@ -66,6 +66,26 @@ impl Datapath {
     }
 
     fn h_step(&self, j: usize, s: &mut SetupRegs, cycle: u32) {
+        if let Some(unit) = self.rsqrt_unit() {
+            if j == 0 {
+                // x = 2(1 + r) = 2 + 2r: exact (an add and a shift)
+                let x = add(Exact::new(2, 0), self.ex(RegId::R, s.r).scale_pow2(1));
+                unit.seed(x, &mut s.rs, &mut s.ovf, cycle);
+            } else {
+                unit.newton(j as u32, &mut s.rs, &mut s.ovf, cycle);
+            }
+            if j == unit.spec().iters as usize {
+                s.h = match unit.output(&s.rs) {
+                    Some(y) => self.q(RegId::H, y, &mut s.ovf, cycle),
+                    None => {
+                        // +inf: the largest h under either overflow mode, counted
+                        s.ovf.record(RegId::H, cycle);
+                        self.format(RegId::H).max_raw()
+                    }
+                };
+            }
+            return;
+        }
         let (coef, coef_overflows) = self.coefficients();
         if coef.is_empty() {
             s.h = self.exact_h(s, cycle);

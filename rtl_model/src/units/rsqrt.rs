@@ -1,0 +1,528 @@
+//! The reciprocal square root unit: y ≈ 1/sqrt(x) by a seed ROM and Newton–Raphson steps.
+//!
+//! This is the hardware that the `exact` h method idealises. The setup stage uses it for
+//! `h = 1/sqrt(2(1 + r))` (`--h rsqrt:S,I`); a per-pixel stage may use the same unit (for
+//! example to normalise |L|²), calling [`RsqrtUnit::eval`] once per pixel. The unit is one set
+//! of registers, each with a format of its own (rows `rs_x`, `rs_y0`, `rs_y2`, `rs_xy2`, `rs_y`
+//! of the register table); an iterative implementation reuses the same registers on every
+//! Newton step, so after the unit is done they hold the **last** step's values.
+//!
+//! # Parameters
+//! `S` = `seed_bits` (2 ..= 12: the seed ROM is addressed by S bits) and `I` = `iters`
+//! (0 ..= 4 Newton steps).
+//!
+//! # Algorithm (what an RTL implementation builds)
+//! `q_X(e)` is the exact value `e` rounded into register X's format by the design's rounding
+//! mode, then its overflow mode applied, an overflow counted against X (as everywhere in
+//! [`crate::datapath`]).
+//!
+//! 1. **Input**: `x = q_rs_x(x_in)`: the caller's exact value (for h: `2 + 2r`, exact from r by
+//!    a shift and an add) rounded into `rs_x`. Let `X` be its raw word, `W` its width and `F` its
+//!    fraction bits, so `x = X·2^-F`.
+//! 2. **Domain**: the unit computes 1/sqrt(x) for `x > 0`, that is for every positive word of
+//!    `rs_x` (from `2^-F` to the format's largest value). If `X <= 0` the result is +∞: the unit
+//!    counts one `rs_x` overflow (once, even if the quantization in step 1 already overflowed),
+//!    clears y0, y², x·y² and y to 0, and its output is +∞, which the destination register
+//!    saturates to its largest value (under either overflow mode), counting an overflow there too.
+//! 3. **Normalise** (no rounding; a leading-zero count and a left shift): let `p` be the bit
+//!    position of X's leading one and `j = floor((p - F)/2)` (floor division), so that
+//!    `m = x·4^-j` lies in `[1, 4)`. `m` is the word `M = X << (W - 1 - F - 2j)` (a shift of 0 to
+//!    W bits) read as `u(W+1)f(W-1)`: W + 1 bits, 2 integer bits. Then `1/sqrt(x) = 2^-j/sqrt(m)`
+//!    with `1/sqrt(m)` in `(1/2, 1]`.
+//! 4. **Seed**: `index = floor(m·2^(S-2))` = the top S bits of M (`M >> (W + 1 - S)`, or M shifted
+//!    left when `W + 1 < S`), in `[2^(S-2), 2^S)` since `m >= 1`: the ROM holds `3·2^(S-2)`
+//!    words, for indices `2^(S-2) ..= 2^S - 1` (the two top address bits are never 00). Entry
+//!    `i` covers `m` in `[a, b) = [i, i + 1)·2^(2-S)` and holds `y0 = 2/(sqrt(a) + sqrt(b))`,
+//!    the constant of least maximum relative error on its interval, computed in IEEE-754 double
+//!    precision (correctly rounded sqrt, add and divide) when the design is built and rounded into
+//!    `rs_y0` by the design's rounding mode (overflow mode as everywhere). An entry that overflowed
+//!    counts an `rs_y0` overflow whenever it is read. `rs_y0 = ROM[index]`.
+//! 5. **Newton–Raphson**, `I` steps, y ← y(3 − m·y²)/2 with y = y0 on the first step:
+//!    `rs_y2 = q_rs_y2(y·y)`; `rs_xy2 = q_rs_xy2(m·rs_y2)` (m exact, as in step 3);
+//!    `rs_y = q_rs_y((3 − rs_xy2)·y / 2)` (3 − rs_xy2 is exact, /2 only moves the binary point).
+//!    With `I = 0`, `rs_y = q_rs_y(rs_y0)` (the seed, in the output register's format).
+//! 6. **Output**: `rs_y·2^-j`, exact (the binary point moves by j; a shift in hardware), which
+//!    the caller rounds into its own register: `h = q_h(rs_y·2^-j)`.
+//!
+//! Every product and sum above is exact (sized by [`crate::config::Sized`]'s rules, listed by
+//! [`RsqrtUnit::intermediates`] and by `spanshade config --widths`); precision is lost only in
+//! the `q_` roundings.
+//!
+//! # Timing (in the setup stage)
+//! One clock for steps 1–4 (and 6 when I = 0), one clock per Newton step (the last also writes
+//! h): `1 + I` clocks of h, in place of a polynomial's Horner steps.
+//!
+//! # Accuracy
+//! The seed's relative error is at most `(sqrt(b) − sqrt(a))/(sqrt(b) + sqrt(a))` ≈
+//! `(b − a)/4a` = `2^-S` on the first interval (less on the others), and a Newton step turns
+//! a relative error ε into `1.5·ε² + 0.5·ε³` (plus the steps' roundings): with `S = 6` one
+//! step reaches about 2^-11, two steps about 2^-21 (or the registers' own precision).
+//!
+//! ```
+//! use rtl_model::config::{Formats, RegId};
+//! use rtl_model::datapath::SpanOverflow;
+//! use rtl_model::fixed_point::{Exact, OverflowMode, Rounding};
+//! use rtl_model::units::{Rsqrt, RsqrtRegs, RsqrtUnit};
+//! let formats = Formats::from_frac(20, None, None, 256).unwrap();
+//! let unit = RsqrtUnit::new(Rsqrt { seed_bits: 6, iters: 2 }, &formats, Rounding::Nearest, OverflowMode::Sat);
+//! let mut regs = RsqrtRegs::default();
+//! let mut ovf = SpanOverflow::default();
+//! // x = 3 (raw 3·2^0): 1/sqrt(3) = 0.57735...
+//! let y = unit.eval(Exact::new(3, 0), &mut regs, &mut ovf, 1).unwrap();
+//! assert!((y.to_f64() - 3f64.sqrt().recip()).abs() < 4e-6);
+//! assert_eq!(ovf.total(), 0);
+//! // x = 0 is outside the domain: counted against rs_x, the output is +inf (None)
+//! assert!(unit.eval(Exact::new(0, 0), &mut regs, &mut ovf, 1).is_none());
+//! assert_eq!(ovf.count(RegId::RsX), 1);
+//! ```
+
+use crate::config::{Formats, RegId, Sized};
+use crate::datapath::SpanOverflow;
+use crate::fixed_point::{quantize_raw, Exact, Format, Fx, OverflowMode, Rounding};
+use std::ops::RangeInclusive;
+
+/// Seed ROM address bits a unit may have.
+pub const SEED_BITS_RANGE: RangeInclusive<u32> = 2..=12;
+/// Newton–Raphson steps a unit may take.
+pub const ITERS_RANGE: RangeInclusive<u32> = 0..=4;
+
+/// The unit's parameters: a seed ROM addressed by `seed_bits` bits, then `iters` Newton steps.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct Rsqrt {
+    pub seed_bits: u32,
+    pub iters: u32,
+}
+
+impl Rsqrt {
+    /// The first ROM index the unit addresses, `2^(S-2)` (m >= 1).
+    pub fn first_index(self) -> u32 {
+        1 << (self.seed_bits - 2)
+    }
+
+    /// Words in the seed ROM: `3·2^(S-2)` (indices `2^(S-2) ..= 2^S - 1`).
+    pub fn rom_words(self) -> u32 {
+        3 << (self.seed_bits - 2)
+    }
+
+    /// The ideal (unrounded) ROM entry of `index`: `2/(sqrt(a) + sqrt(b))` on its interval
+    /// `[a, b)` of m, in f64.
+    pub fn seed_ideal(self, index: u32) -> f64 {
+        let scale = crate::fixed_point::pow2(2 - self.seed_bits as i32);
+        let a = index as f64 * scale;
+        let b = (index + 1) as f64 * scale;
+        2.0 / (a.sqrt() + b.sqrt())
+    }
+
+    /// The float algorithm: the same normalisation, ideal seed and Newton steps in f64, with no
+    /// register rounding (the method's error floor). `+∞` for `x <= 0`.
+    pub fn eval_f64(self, x: f64) -> f64 {
+        if x.is_nan() || x <= 0.0 {
+            return f64::INFINITY;
+        }
+        if x.is_infinite() {
+            return 0.0;
+        }
+        // x = mant·2^e with mant in [1, 2), from the bits (x·2^64 lifts a subnormal)
+        let e = match ((x.to_bits() >> 52) & 0x7ff) as i32 {
+            0 => (((x * 64f64.exp2()).to_bits() >> 52) & 0x7ff) as i32 - 1023 - 64,
+            b => b - 1023,
+        };
+        let j = e.div_euclid(2);
+        let m = x * (-2.0 * j as f64).exp2();
+        let index = (m * (self.seed_bits as f64 - 2.0).exp2()).floor() as u32;
+        let index = index.clamp(self.first_index(), (1 << self.seed_bits) - 1);
+        let mut y = self.seed_ideal(index);
+        for _ in 0..self.iters {
+            y = y * (3.0 - m * y * y) / 2.0;
+        }
+        y * (-(j as f64)).exp2()
+    }
+}
+
+/// The unit's registers (one set, reused by every Newton step: they hold the last step's
+/// values). Raw words in the formats of `rs_x`, `rs_y0`, `rs_y2`, `rs_xy2`, `rs_y`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub struct RsqrtRegs {
+    pub x: i128,
+    pub y0: i128,
+    pub y2: i128,
+    pub xy2: i128,
+    pub y: i128,
+}
+
+/// x normalised (step 3 of the algorithm).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Normalised {
+    /// m = x·4^-j in [1, 4), exact, as the word `u(W+1)f(W-1)`.
+    pub m: Exact,
+    pub j: i32,
+    /// The seed ROM address, `floor(m·2^(S-2))`.
+    pub index: u32,
+}
+
+/// A unit built for a design point: its parameters, its registers' formats and modes, and its
+/// seed ROM (rounded into `rs_y0`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct RsqrtUnit {
+    spec: Rsqrt,
+    x: Format,
+    y0: Format,
+    y2: Format,
+    xy2: Format,
+    y: Format,
+    rounding: Rounding,
+    overflow: OverflowMode,
+    /// Raw entries in `rs_y0` and whether each overflowed, for indices `first_index()..`.
+    rom: Vec<(i128, bool)>,
+}
+
+impl RsqrtUnit {
+    /// The unit of a design point. `spec.seed_bits` must be in [`SEED_BITS_RANGE`] and
+    /// `spec.iters` in [`ITERS_RANGE`] (the h method's parser enforces both).
+    pub fn new(
+        spec: Rsqrt,
+        formats: &Formats,
+        rounding: Rounding,
+        overflow: OverflowMode,
+    ) -> RsqrtUnit {
+        assert!(SEED_BITS_RANGE.contains(&spec.seed_bits) && ITERS_RANGE.contains(&spec.iters));
+        let y0 = formats[RegId::RsY0];
+        let rom = (spec.first_index()..1 << spec.seed_bits)
+            .map(|i| {
+                let (v, o) = Fx::from_f64_rounded(spec.seed_ideal(i), y0, rounding, overflow)
+                    .expect("a seed is finite");
+                (v.raw(), o)
+            })
+            .collect();
+        RsqrtUnit {
+            spec,
+            x: formats[RegId::RsX],
+            y0,
+            y2: formats[RegId::RsY2],
+            xy2: formats[RegId::RsXy2],
+            y: formats[RegId::RsY],
+            rounding,
+            overflow,
+            rom,
+        }
+    }
+
+    pub fn spec(&self) -> Rsqrt {
+        self.spec
+    }
+
+    /// The seed ROM: raw words in `rs_y0` for indices `first_index() ..= 2^S - 1`, and whether
+    /// each overflowed when it was rounded.
+    pub fn rom(&self) -> &[(i128, bool)] {
+        &self.rom
+    }
+
+    #[inline]
+    fn q(&self, reg: RegId, fmt: Format, e: Exact, ovf: &mut SpanOverflow, cycle: u32) -> i128 {
+        let (raw, o) = quantize_raw(e.mant(), e.frac(), fmt, self.rounding, self.overflow);
+        ovf.note(reg, cycle, o);
+        raw
+    }
+
+    /// Step 3: `x` (a raw word of `rs_x`) normalised, or `None` outside the domain (`x <= 0`).
+    pub fn normalise(&self, x: i128) -> Option<Normalised> {
+        if x <= 0 {
+            return None;
+        }
+        let w = self.x.width() as i32;
+        let f = self.x.frac();
+        let p = 127 - x.leading_zeros() as i32;
+        let j = (p - f).div_euclid(2);
+        let shift = w - 1 - f - 2 * j;
+        debug_assert!((0..=w).contains(&shift));
+        let m = x << shift;
+        let s = self.spec.seed_bits as i32;
+        let down = w + 1 - s;
+        let index = if down >= 0 { m >> down } else { m << -down } as u32;
+        Some(Normalised {
+            m: Exact::new(m, w - 1),
+            j,
+            index,
+        })
+    }
+
+    /// The first clock: x into `rs_x`, normalised, the seed read into `rs_y0` (and, with no
+    /// Newton step, copied into `rs_y`).
+    pub fn seed(&self, x: Exact, r: &mut RsqrtRegs, ovf: &mut SpanOverflow, cycle: u32) {
+        let (raw, o) = quantize_raw(x.mant(), x.frac(), self.x, self.rounding, self.overflow);
+        r.x = raw;
+        ovf.note(RegId::RsX, cycle, o || raw <= 0);
+        let Some(n) = self.normalise(raw) else {
+            *r = RsqrtRegs {
+                x: raw,
+                ..RsqrtRegs::default()
+            };
+            return;
+        };
+        let (y0, rom_o) = self.rom[(n.index - self.spec.first_index()) as usize];
+        ovf.note(RegId::RsY0, cycle, rom_o);
+        r.y0 = y0;
+        if self.spec.iters == 0 {
+            r.y = self.q(
+                RegId::RsY,
+                self.y,
+                Exact::new(y0, self.y0.frac()),
+                ovf,
+                cycle,
+            );
+        }
+    }
+
+    /// Newton step `k` (1-based): y ← y(3 − m·y²)/2, from `rs_y0` when k = 1, else from `rs_y`.
+    pub fn newton(&self, k: u32, r: &mut RsqrtRegs, ovf: &mut SpanOverflow, cycle: u32) {
+        let Some(n) = self.normalise(r.x) else {
+            return;
+        };
+        let y = if k == 1 {
+            Exact::new(r.y0, self.y0.frac())
+        } else {
+            Exact::new(r.y, self.y.frac())
+        };
+        let yy = y.checked_mul(y).expect(CHECKED);
+        r.y2 = self.q(RegId::RsY2, self.y2, yy, ovf, cycle);
+        let xy2 =
+            n.m.checked_mul(Exact::new(r.y2, self.y2.frac()))
+                .expect(CHECKED);
+        r.xy2 = self.q(RegId::RsXy2, self.xy2, xy2, ovf, cycle);
+        let t = Exact::new(3, 0)
+            .checked_sub(Exact::new(r.xy2, self.xy2.frac()))
+            .expect(CHECKED);
+        let ny = t.checked_mul(y).expect(CHECKED).scale_pow2(-1);
+        r.y = self.q(RegId::RsY, self.y, ny, ovf, cycle);
+    }
+
+    /// Step 6: the result `rs_y·2^-j`, exact; `None` (+∞) outside the domain.
+    pub fn output(&self, r: &RsqrtRegs) -> Option<Exact> {
+        let n = self.normalise(r.x)?;
+        Some(Exact::new(r.y, self.y.frac() + n.j))
+    }
+
+    /// The whole unit in one call (every overflow at `cycle`): for a per-pixel use.
+    pub fn eval(
+        &self,
+        x: Exact,
+        r: &mut RsqrtRegs,
+        ovf: &mut SpanOverflow,
+        cycle: u32,
+    ) -> Option<Exact> {
+        self.seed(x, r, ovf, cycle);
+        for k in 1..=self.spec.iters {
+            self.newton(k, r, ovf, cycle);
+        }
+        self.output(r)
+    }
+
+    /// The unit's exact intermediates (key, what it computes, size), in order of operations,
+    /// for the width check, `config --widths` and the RTL's wires.
+    pub fn intermediates(&self) -> Vec<(&'static str, &'static str, Sized)> {
+        let w = self.x.width();
+        let m = Sized {
+            width: w + 2,
+            frac: w as i32 - 1,
+        };
+        let mut v = vec![("rsm", "rsqrt: m = x·4^-j (normalised x)", m)];
+        if self.spec.iters >= 1 {
+            let (y0, y) = (Sized::of(self.y0), Sized::of(self.y));
+            let y2 = Sized::of(self.y2);
+            let t = Sized::constant(3, 0).plus(Sized::of(self.xy2));
+            v.push(("rsyy0", "rsqrt step 1: y0·y0", y0.times(y0)));
+            v.push(("rsxy2", "rsqrt: m·y2", m.times(y2)));
+            v.push(("rst", "rsqrt: 3 - xy2", t));
+            v.push(("rsty0", "rsqrt step 1: (3 - xy2)·y0", t.times(y0)));
+            if self.spec.iters >= 2 {
+                v.push(("rsyy", "rsqrt step 2+: y·y", y.times(y)));
+                v.push(("rsty", "rsqrt step 2+: (3 - xy2)·y", t.times(y)));
+            }
+        }
+        v
+    }
+}
+
+const CHECKED: &str = "rsqrt intermediate exceeds 128 bits despite the design-point width check";
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use OverflowMode::*;
+    use Rounding::*;
+
+    fn unit(frac: u32, seed_bits: u32, iters: u32) -> RsqrtUnit {
+        let f = Formats::from_frac(frac, None, None, 256).unwrap();
+        RsqrtUnit::new(Rsqrt { seed_bits, iters }, &f, Nearest, Sat)
+    }
+
+    fn eval_raw(u: &RsqrtUnit, x: Exact) -> (Option<Exact>, SpanOverflow) {
+        let mut r = RsqrtRegs::default();
+        let mut o = SpanOverflow::default();
+        (u.eval(x, &mut r, &mut o, 1), o)
+    }
+
+    /// Relative error of the unit against f64 over x in [1/8, 4) on a grid of raw words.
+    fn max_rel_err(u: &RsqrtUnit, xfrac: i32) -> f64 {
+        let mut worst = 0f64;
+        for raw in (1i128 << (xfrac - 3))..(4i128 << xfrac) {
+            if raw % 7 != 0 {
+                continue;
+            }
+            let x = Exact::new(raw, xfrac);
+            let (y, o) = eval_raw(u, x);
+            assert_eq!(o.total(), 0, "x raw {raw}");
+            let want = 1.0 / x.to_f64().sqrt();
+            worst = worst.max((y.unwrap().to_f64() - want).abs() / want);
+        }
+        worst
+    }
+
+    #[test]
+    fn wide_formats_match_f64_and_error_shrinks_quadratically_per_step() {
+        // 40 fraction bits: the roundings are far below the algorithm's own error
+        let errs: Vec<f64> = (0..=3).map(|i| max_rel_err(&unit(40, 4, i), 14)).collect();
+        // the seed of S = 4: about 2^-4 on the first interval
+        assert!(errs[0] < 0.06 && errs[0] > 0.05, "{errs:?}");
+        for k in 1..errs.len() {
+            let e = errs[k - 1];
+            let bound = 1.5 * e * e + 0.5 * e * e * e + 1e-11;
+            assert!(errs[k] <= bound, "step {k}: {errs:?}");
+        }
+        assert!(errs[3] < 2e-9, "{errs:?}");
+        // the f64 algorithm is the unit without rounding
+        let u = unit(40, 4, 2);
+        for x in [0.2, 0.9, 1.0, 1.7, 2.0, 3.99] {
+            let (y, _) = eval_raw(&u, Exact::new((x * 16384f64).round() as i128, 14));
+            let xf = (x * 16384f64).round() / 16384.0;
+            let fl = u.spec().eval_f64(xf);
+            assert!((y.unwrap().to_f64() - fl).abs() < 1e-10, "{x}");
+        }
+    }
+
+    #[test]
+    fn more_seed_bits_give_a_better_seed() {
+        let e4 = max_rel_err(&unit(40, 4, 0), 14);
+        let e8 = max_rel_err(&unit(40, 8, 0), 14);
+        assert!(e8 < e4 / 10.0, "{e4} {e8}");
+    }
+
+    #[test]
+    fn normalisation_is_exact_and_indexes_the_top_bits() {
+        let u = unit(14, 6, 1); // rs_x u17f14
+                                // x = 1: p = 14, j = 0, m = 1 -> index 2^(6-2) = 16
+        let n = u.normalise(1 << 14).unwrap();
+        assert_eq!((n.j, n.index, n.m.to_f64()), (0, 16, 1.0));
+        // x = 4 (the largest h input): j = 1, m = 1
+        let n = u.normalise(4 << 14).unwrap();
+        assert_eq!((n.j, n.index, n.m.to_f64()), (1, 16, 1.0));
+        // x = 3.999..: m just below 4, index 63
+        let n = u.normalise((4 << 14) - 1).unwrap();
+        assert_eq!((n.j, n.index), (0, 63));
+        // the smallest word, 2^-14: j = -7, m = 1
+        let n = u.normalise(1).unwrap();
+        assert_eq!((n.j, n.m.to_f64()), (-7, 1.0));
+        // 2^-13: j = -7, m = 2
+        let n = u.normalise(2).unwrap();
+        assert_eq!((n.j, n.m.to_f64(), n.index), (-7, 2.0, 32));
+        assert!(u.normalise(0).is_none() && u.normalise(-5).is_none());
+        for raw in 1..(1 << 17) {
+            let n = u.normalise(raw).unwrap();
+            let m = n.m.to_f64();
+            assert!((1.0..4.0).contains(&m), "{raw}");
+            assert_eq!(m * 4f64.powi(n.j), raw as f64 / 16384.0);
+            assert_eq!(n.index, (m * 16.0).floor() as u32);
+        }
+    }
+
+    #[test]
+    fn the_rom_holds_rounded_minimax_seeds() {
+        let u = unit(14, 6, 1);
+        assert_eq!(u.rom().len(), 48);
+        let f = Format::unsigned(15, 14);
+        for (k, &(raw, o)) in u.rom().iter().enumerate() {
+            let i = k as u32 + 16;
+            let ideal = u.spec().seed_ideal(i);
+            assert!(!o);
+            assert_eq!(raw, (ideal * 16384.0).round() as i128, "{i}");
+            // within its interval [a, b): 1/sqrt(b) < y0 < 1/sqrt(a)
+            let (a, b) = (i as f64 / 16.0, (i + 1) as f64 / 16.0);
+            assert!(ideal < 1.0 / a.sqrt() && ideal > 1.0 / b.sqrt());
+            assert_eq!(f.frac(), 14);
+        }
+    }
+
+    #[test]
+    fn outside_the_domain_and_at_the_range_edges_overflow_is_counted() {
+        let u = unit(14, 6, 2);
+        // x <= 0: one rs_x overflow, +inf out
+        for x in [Exact::new(0, 0), Exact::new(-3, 2)] {
+            let (y, o) = eval_raw(&u, x);
+            assert!(y.is_none());
+            assert_eq!((o.count(RegId::RsX), o.total()), (1, 1));
+        }
+        // below the LSB of rs_x: rounds to 0, counted once
+        let (y, o) = eval_raw(&u, Exact::new(1, 20));
+        assert!(y.is_none());
+        assert_eq!(o.count(RegId::RsX), 1);
+        // above rs_x's range (u17f14 < 8): saturates and is counted, the result is 1/sqrt(8)
+        let (y, o) = eval_raw(&u, Exact::new(9, 0));
+        assert_eq!(o.count(RegId::RsX), 1);
+        assert!((y.unwrap().to_f64() - 8f64.sqrt().recip()).abs() < 1e-3);
+        // the smallest positive x: a large result, exact in y·2^-j (no overflow in the unit)
+        let (y, o) = eval_raw(&u, Exact::new(1, 14));
+        assert_eq!(o.total(), 0);
+        assert!((y.unwrap().to_f64() - 128.0).abs() < 0.01);
+        // a y2 format too narrow for y² counts rs_y2 overflows on every step
+        let mut f = Formats::from_frac(14, None, None, 256).unwrap();
+        f.set(RegId::RsY2, Format::unsigned(8, 9)); // [0, 0.5)
+        let narrow = RsqrtUnit::new(
+            Rsqrt {
+                seed_bits: 6,
+                iters: 2,
+            },
+            &f,
+            Trunc,
+            Wrap,
+        );
+        let (_, o) = eval_raw(&narrow, Exact::new(1 << 14, 14)); // y ≈ 1: y² ≈ 1
+        assert_eq!(o.count(RegId::RsY2), 2);
+        assert_eq!(o.first_cycle(RegId::RsY2), Some(1));
+        // a seed format that cannot hold the seeds: the ROM entries overflow, counted when read
+        let mut f = Formats::from_frac(14, None, None, 256).unwrap();
+        f.set(RegId::RsY0, Format::unsigned(6, 7)); // [0, 0.5)
+        let bad = RsqrtUnit::new(
+            Rsqrt {
+                seed_bits: 6,
+                iters: 1,
+            },
+            &f,
+            Nearest,
+            Sat,
+        );
+        assert!(bad.rom().iter().all(|e| e.1));
+        let (_, o) = eval_raw(&bad, Exact::new(3, 0));
+        assert_eq!(o.count(RegId::RsY0), 1);
+    }
+
+    #[test]
+    fn the_registers_hold_the_last_steps_values_bit_for_bit() {
+        // x = 2: m = 2 (u18f16 from u17f14... check by hand with raw arithmetic)
+        let u = unit(14, 4, 1); // rs_x u17f14, y0/y/y2 u15f14, xy2 u16f14
+        let mut r = RsqrtRegs::default();
+        let mut o = SpanOverflow::default();
+        let y = u.eval(Exact::new(2, 0), &mut r, &mut o, 3).unwrap();
+        assert_eq!(r.x, 2 << 14);
+        // index = floor(2·4) = 8; seed = 2/(sqrt(2) + sqrt(2.25)) rounded into f14
+        let seed = (2.0 / (2f64.sqrt() + 1.5) * 16384.0).round() as i128;
+        assert_eq!(r.y0, seed);
+        let y2 = (seed * seed + (1 << 13)) >> 14; // nearest, ties up
+        assert_eq!(r.y2, y2);
+        let xy2 = 2 * y2; // m = 2 exactly: no rounding
+        assert_eq!(r.xy2, xy2);
+        let ny = ((3 << 14) - xy2) * seed; // at 28 fraction bits, then /2: 29
+        assert_eq!(r.y, (ny + (1 << 14)) >> 15);
+        assert_eq!(y, Exact::new(r.y, 14));
+        assert_eq!(o.total(), 0);
+    }
+}
