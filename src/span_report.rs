@@ -100,10 +100,11 @@ fn value(fmt: Format, raw: i128) -> f64 {
 }
 
 /// The setup registers as golden sets record them (the table's `Golden::Setup` rows), in
-/// listing order.
+/// listing order, where the design point computes them (no rsqrt unit: no rs_ rows).
 fn setup_rows(dp: &Datapath, s: &SetupRegs) -> Vec<RegRow> {
     let mut rows = Vec::new();
-    for reg in in_listing_order() {
+    let cfg = dp.config();
+    for reg in in_listing_order().filter(|r| r.uses.computed(&cfg.h, cfg.iter)) {
         let Golden::Setup { name, .. } = reg.golden else {
             continue;
         };

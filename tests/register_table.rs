@@ -132,7 +132,12 @@ fn golden_sets_record_every_register_the_table_says() {
 
 #[test]
 fn traces_show_every_traced_register_in_its_scope_and_savefile_group() {
-    let dp = Datapath::new(DatapathConfig::default()).unwrap();
+    // rsqrt h with fdiff computes every register that has a trace group
+    let cfg = DatapathConfig {
+        h: "rsqrt:6,1".parse().unwrap(),
+        ..DatapathConfig::default()
+    };
+    let dp = Datapath::new(cfg).unwrap();
     let spans = [SpanF64 {
         nl: [1.0, 0.0, 0.0],
         np: [0.0, 1.0, 0.0],
@@ -169,6 +174,10 @@ fn traces_show_every_traced_register_in_its_scope_and_savefile_group() {
             r.name
         );
     }
+    // a design point without the rsqrt unit does not trace its registers, nor their group
+    let plain = Datapath::new(DatapathConfig::default()).unwrap();
+    let save = spanshade::trace::gtkw::savefile(&plain, "t.vcd", "t.gtkw", 20);
+    assert!(!save.contains("rs_") && !save.contains("-rsqrt unit"), "{save}");
     let untraced = REGISTERS.iter().filter(|r| r.trace.is_none());
     for r in untraced {
         for n in names(r, r.name) {
@@ -182,7 +191,8 @@ fn traces_show_every_traced_register_in_its_scope_and_savefile_group() {
 #[test]
 fn span_lists_every_setup_register_golden_sets_record() {
     let o = spanshade(&[
-        "span", "--nl", "1,0,0", "--np", "0,1,0", "--len", "5", "--format", "json",
+        "span", "--nl", "1,0,0", "--np", "0,1,0", "--len", "5", "--format", "json", "--h",
+        "rsqrt:6,1",
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let doc: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();

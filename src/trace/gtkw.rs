@@ -187,6 +187,9 @@ pub fn savefile(dp: &Datapath, vcd_name: &str, gtkw_name: &str, cycles: u64) -> 
     groups.sort_by_key(|g| *g != TraceGroup::DifferenceEngine);
     for group in groups {
         let members: Vec<&RegSignal> = signals.iter().filter(|x| x.group == group).collect();
+        if members.is_empty() {
+            continue; // e.g. the rsqrt unit of a design point without one
+        }
         let mut regs: Vec<RegId> = members.iter().map(|m| m.reg).collect();
         regs.dedup();
         let mut title = group.title().to_string();

@@ -38,12 +38,16 @@ impl RegSignal {
     }
 }
 
-/// Every traced register, by trace group (setup: r, h, dt, S; coefficients: the shadow
-/// bank's G, P, Q; difference engine: W, D; output: N), each group in listing order.
+/// Every traced register the design point computes, by trace group (setup: r, h, dt, S; rsqrt
+/// unit: rs_x, rs_y0, rs_y2, rs_xy2, rs_y; coefficients: the shadow bank's G, P, Q; difference
+/// engine: W, D; output: N), each group in listing order.
 pub fn register_signals(dp: &Datapath) -> Vec<RegSignal> {
     let mut v = Vec::new();
+    let cfg = dp.config();
     for group in TraceGroup::ALL {
-        for r in in_listing_order().filter(|r| r.trace == Some(group)) {
+        // a register the design point does not compute (its row's `uses`) is not traced
+        let rows = in_listing_order().filter(|r| r.trace == Some(group));
+        for r in rows.filter(|r| r.uses.computed(&cfg.h, cfg.iter)) {
             for (component, name) in r.component_names(r.name).into_iter().enumerate() {
                 v.push(RegSignal {
                     group,

@@ -102,6 +102,13 @@ impl Uses {
             Uses::RsqrtNewton => h.rsqrt().is_some_and(|u| u.iters >= 1),
         }
     }
+
+    /// Whether the design point computes the register at all: where it [`Uses::by`] it, and
+    /// also where only the iteration method leaves it unread (Horner's setup still computes W0
+    /// and D). Traces and `span` show exactly these registers.
+    pub fn computed(self, h: &HMethod, iter: IterMethod) -> bool {
+        matches!(self, Uses::Iter(_)) || self.by(h, iter)
+    }
 }
 
 /// The guard bits a register gets beyond `--frac F`'s fraction bits.
