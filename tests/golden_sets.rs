@@ -32,6 +32,8 @@ fn the_sets_cover_the_design_space() {
     for h in [HMethod::Exact, HMethod::Cheb2, HMethod::Cheb3] {
         assert!(has(&|c| c.h == h), "{h}");
     }
+    // the rsqrt unit with Newton steps
+    assert!(has(&|c| c.h.rsqrt().is_some_and(|u| u.iters >= 1)));
     for i in IterMethod::ALL {
         assert!(has(&|c| c.iter == i), "{i}");
     }

@@ -128,16 +128,31 @@ fn golden_sets_record_every_register_the_table_says() {
     want.extend(spanshade::golden::TIMING_FILES.map(String::from));
     assert_eq!(set(files.clone()), set(want), "{files:?}");
     assert!(spanshade::golden::check(dir.path()).unwrap().passed());
-    // the RTL testbench (emitted from the table) reads every file of the set, and no other
+    // the RTL testbench (emitted from the table) reads every file of the set that records a
+    // register the design computes, and no other: the default has no rsqrt unit, whose files
+    // hold zeros
     let tb = rtl_model::back::testbench(&dp, &"0".repeat(64));
     let read: Vec<String> = tb
         .split("open_or_fail(\"")
         .skip(1)
         .map(|s| s.split('"').next().unwrap().to_string())
         .collect();
+    let unit = [
+        "rs_x.hex",
+        "rs_y0.hex",
+        "rs_y2.hex",
+        "rs_xy2.hex",
+        "rs_y.hex",
+    ];
+    let computed: Vec<String> = files
+        .iter()
+        .filter(|f| !unit.contains(&f.as_str()))
+        .cloned()
+        .collect();
+    assert_eq!(computed.len() + unit.len(), files.len());
     assert_eq!(
         set(read.clone()),
-        set(files),
+        set(computed),
         "the testbench reads {read:?}"
     );
 }
@@ -189,7 +204,10 @@ fn traces_show_every_traced_register_in_its_scope_and_savefile_group() {
     // a design point without the rsqrt unit does not trace its registers, nor their group
     let plain = Datapath::new(DatapathConfig::default()).unwrap();
     let save = spanshade::trace::gtkw::savefile(&plain, "t.vcd", "t.gtkw", 20);
-    assert!(!save.contains("rs_") && !save.contains("-rsqrt unit"), "{save}");
+    assert!(
+        !save.contains("rs_") && !save.contains("-rsqrt unit"),
+        "{save}"
+    );
     let untraced = REGISTERS.iter().filter(|r| r.trace.is_none());
     for r in untraced {
         for n in names(r, r.name) {
@@ -203,7 +221,16 @@ fn traces_show_every_traced_register_in_its_scope_and_savefile_group() {
 #[test]
 fn span_lists_every_setup_register_golden_sets_record() {
     let o = spanshade(&[
-        "span", "--nl", "1,0,0", "--np", "0,1,0", "--len", "5", "--format", "json", "--h",
+        "span",
+        "--nl",
+        "1,0,0",
+        "--np",
+        "0,1,0",
+        "--len",
+        "5",
+        "--format",
+        "json",
+        "--h",
         "rsqrt:6,1",
     ]);
     assert!(o.status.success(), "{}", stderr(&o));

@@ -37,6 +37,11 @@ D = "s14f11"
 N = "s9f7"
 t = "s2f5"
 A = "s7f3"
+rs_x = "u6f3"
+rs_y0 = "u4f3"
+rs_y2 = "u4f3"
+rs_xy2 = "u5f3"
+rs_y = "u4f3"
 "#,
 ];
 

@@ -34,10 +34,14 @@ fn stem(file: &'static str) -> &'static str {
     file.strip_suffix(".hex").unwrap_or(file)
 }
 
-/// The compared files: every register the table records after setup or per pixel (in its
-/// listing order, as golden sets list them), then the timing and the overflow flags.
+/// The compared files: every register the table records after setup or per pixel that the
+/// design point computes (in its listing order, as golden sets list them; a set's files of a
+/// unit the design has not, such as the rsqrt unit's, hold zeros and are not read), then the
+/// timing and the overflow flags.
 fn compared_files(dp: &Datapath) -> Vec<File> {
+    let cfg = dp.config();
     let mut files: Vec<File> = in_listing_order()
+        .filter(|r| r.uses.computed(&cfg.h, cfg.iter))
         .filter_map(|r| {
             let (file, per_pixel) = match r.golden {
                 Golden::Setup { file, .. } => (file, false),

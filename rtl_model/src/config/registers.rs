@@ -299,6 +299,11 @@ const fn at_iter(at: u16, names: &'static [&'static str], m: IterMethod) -> Opti
     })
 }
 
+/// An [`RtlSlot`] in the setup bank of the design points `when` says (the rsqrt unit's).
+const fn at_when(at: u16, names: &'static [&'static str], when: Uses) -> Option<RtlSlot> {
+    Some(RtlSlot { names, at, when })
+}
+
 /// A register that is no port, in those banks.
 const fn banks(setup: Option<RtlSlot>, iteration: Option<RtlSlot>) -> Rtl {
     Rtl {
@@ -499,6 +504,7 @@ register_table! {
         frac: u(3),
         golden: Golden::Setup { file: "rs_x.hex", name: "rs_x" },
         trace: Some(TraceGroup::Rsqrt), listing: 21, csv: 81,
+        rtl: banks(at_when(21, &["rs_x"], Uses::RsqrtUnit), None),
     }
     /// The rsqrt unit's seed, read from its ROM (1/sqrt of the normalised x, in (1/2, 1]).
     RsY0 "rs_y0" {
@@ -506,6 +512,7 @@ register_table! {
         frac: u(1),
         golden: Golden::Setup { file: "rs_y0.hex", name: "rs_y0" },
         trace: Some(TraceGroup::Rsqrt), listing: 22, csv: 82,
+        rtl: banks(at_when(22, &["rs_y0"], Uses::RsqrtUnit), None),
     }
     /// The rsqrt unit's y² (of the last Newton step).
     RsY2 "rs_y2" {
@@ -513,6 +520,7 @@ register_table! {
         frac: u(1),
         golden: Golden::Setup { file: "rs_y2.hex", name: "rs_y2" },
         trace: Some(TraceGroup::Rsqrt), listing: 23, csv: 83,
+        rtl: banks(at_when(23, &["rs_y2"], Uses::RsqrtNewton), None),
     }
     /// The rsqrt unit's m·y² (of the last Newton step; ≈ 1).
     RsXy2 "rs_xy2" {
@@ -520,6 +528,7 @@ register_table! {
         frac: u(2),
         golden: Golden::Setup { file: "rs_xy2.hex", name: "rs_xy2" },
         trace: Some(TraceGroup::Rsqrt), listing: 24, csv: 84,
+        rtl: banks(at_when(24, &["rs_xy2"], Uses::RsqrtNewton), None),
     }
     /// The rsqrt unit's result y ≈ 1/sqrt(m), before the output shift by j.
     RsY "rs_y" {
@@ -527,6 +536,7 @@ register_table! {
         frac: u(1),
         golden: Golden::Setup { file: "rs_y.hex", name: "rs_y" },
         trace: Some(TraceGroup::Rsqrt), listing: 25, csv: 85,
+        rtl: banks(at_when(25, &["rs_y"], Uses::RsqrtUnit), None),
     }
 }
 
