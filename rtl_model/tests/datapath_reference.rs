@@ -119,10 +119,8 @@ impl Ref<'_> {
         let seed = 2.0 / (a.sqrt() + b.sqrt());
         let y0 = self.q_rnd(RsY0, f64_exact(seed), self.cfg.rounding);
         rs[1] = y0;
-        let mut y = self.v(RsY0, y0);
-        if u.iters == 0 {
-            rs[4] = self.q(RsY, y);
-        }
+        rs[4] = self.q(RsY, self.v(RsY0, y0));
+        let mut y = self.v(RsY, rs[4]);
         for _ in 0..u.iters {
             rs[2] = self.q(RsY2, times(y, y));
             rs[3] = self.q(RsXy2, times(m, self.v(RsY2, rs[2])));

@@ -72,7 +72,7 @@ impl Datapath {
                 let x = add(Exact::new(2, 0), self.ex(RegId::R, s.r).scale_pow2(1));
                 unit.seed(x, &mut s.rs, &mut s.ovf, cycle);
             } else {
-                unit.newton(j as u32, &mut s.rs, &mut s.ovf, cycle);
+                unit.newton(&mut s.rs, &mut s.ovf, cycle);
             }
             if j == unit.spec().iters as usize {
                 s.h = match unit.output(&s.rs) {

@@ -36,17 +36,19 @@
 //!    the constant of least maximum relative error on its interval, computed in IEEE-754 double
 //!    precision (correctly rounded sqrt, add and divide) when the design is built and rounded into
 //!    `rs_y0` by the design's rounding mode (overflow mode as everywhere). An entry that overflowed
-//!    counts an `rs_y0` overflow whenever it is read. `rs_y0 = ROM[index]`.
-//! 5. **Newton–Raphson**, `I` steps, y ← y(3 − m·y²)/2 with y = y0 on the first step:
+//!    counts an `rs_y0` overflow whenever it is read. `rs_y0 = ROM[index]`, and on the same
+//!    clock `rs_y = q_rs_y(rs_y0)` (no loss when `rs_y` has at least `rs_y0`'s fraction and
+//!    integer bits, as under `--frac`).
+//! 5. **Newton–Raphson**, `I` steps, each y ← y(3 − m·y²)/2 with y = `rs_y`:
 //!    `rs_y2 = q_rs_y2(y·y)`; `rs_xy2 = q_rs_xy2(m·rs_y2)` (m exact, as in step 3);
 //!    `rs_y = q_rs_y((3 − rs_xy2)·y / 2)` (3 − rs_xy2 is exact, /2 only moves the binary point).
-//!    With `I = 0`, `rs_y = q_rs_y(rs_y0)` (the seed, in the output register's format).
+//!    Every step uses the same three multipliers (one Newton datapath, iterated).
 //! 6. **Output**: `rs_y·2^-j`, exact (the binary point moves by j; a shift in hardware), which
 //!    the caller rounds into its own register: `h = q_h(rs_y·2^-j)`.
 //!
-//! Every product and sum above is exact (sized by [`crate::config::Sized`]'s rules, listed by
-//! [`RsqrtUnit::intermediates`] and by `spanshade config --widths`); precision is lost only in
-//! the `q_` roundings.
+//! Every product and sum above is exact (sized by [`crate::config::Sized`]'s rules and listed,
+//! with the normaliser's and the output's shifters, by [`crate::config::intermediates`] and
+//! `spanshade config --widths`); precision is lost only in the `q_` roundings.
 //!
 //! # Timing (in the setup stage)
 //! One clock for steps 1–4 (and 6 when I = 0), one clock per Newton step (the last also writes
@@ -76,7 +78,7 @@
 //! assert_eq!(ovf.count(RegId::RsX), 1);
 //! ```
 
-use crate::config::{Formats, RegId, Sized};
+use crate::config::{Formats, RegId};
 use crate::datapath::SpanOverflow;
 use crate::fixed_point::{quantize_raw, Exact, Format, Fx, OverflowMode, Rounding};
 use std::ops::RangeInclusive;
@@ -246,8 +248,8 @@ impl RsqrtUnit {
         })
     }
 
-    /// The first clock: x into `rs_x`, normalised, the seed read into `rs_y0` (and, with no
-    /// Newton step, copied into `rs_y`).
+    /// The first clock: x into `rs_x`, normalised, the seed read into `rs_y0` and copied into
+    /// `rs_y` (where every Newton step reads y).
     pub fn seed(&self, x: Exact, r: &mut RsqrtRegs, ovf: &mut SpanOverflow, cycle: u32) {
         let (raw, o) = quantize_raw(x.mant(), x.frac(), self.x, self.rounding, self.overflow);
         r.x = raw;
@@ -262,27 +264,21 @@ impl RsqrtUnit {
         let (y0, rom_o) = self.rom[(n.index - self.spec.first_index()) as usize];
         ovf.note(RegId::RsY0, cycle, rom_o);
         r.y0 = y0;
-        if self.spec.iters == 0 {
-            r.y = self.q(
-                RegId::RsY,
-                self.y,
-                Exact::new(y0, self.y0.frac()),
-                ovf,
-                cycle,
-            );
-        }
+        r.y = self.q(
+            RegId::RsY,
+            self.y,
+            Exact::new(y0, self.y0.frac()),
+            ovf,
+            cycle,
+        );
     }
 
-    /// Newton step `k` (1-based): y ← y(3 − m·y²)/2, from `rs_y0` when k = 1, else from `rs_y`.
-    pub fn newton(&self, k: u32, r: &mut RsqrtRegs, ovf: &mut SpanOverflow, cycle: u32) {
+    /// One Newton step: y ← y(3 − m·y²)/2, from and into `rs_y`.
+    pub fn newton(&self, r: &mut RsqrtRegs, ovf: &mut SpanOverflow, cycle: u32) {
         let Some(n) = self.normalise(r.x) else {
             return;
         };
-        let y = if k == 1 {
-            Exact::new(r.y0, self.y0.frac())
-        } else {
-            Exact::new(r.y, self.y.frac())
-        };
+        let y = Exact::new(r.y, self.y.frac());
         let yy = y.checked_mul(y).expect(CHECKED);
         r.y2 = self.q(RegId::RsY2, self.y2, yy, ovf, cycle);
         let xy2 =
@@ -311,35 +307,10 @@ impl RsqrtUnit {
         cycle: u32,
     ) -> Option<Exact> {
         self.seed(x, r, ovf, cycle);
-        for k in 1..=self.spec.iters {
-            self.newton(k, r, ovf, cycle);
+        for _ in 0..self.spec.iters {
+            self.newton(r, ovf, cycle);
         }
         self.output(r)
-    }
-
-    /// The unit's exact intermediates (key, what it computes, size), in order of operations,
-    /// for the width check, `config --widths` and the RTL's wires.
-    pub fn intermediates(&self) -> Vec<(&'static str, &'static str, Sized)> {
-        let w = self.x.width();
-        let m = Sized {
-            width: w + 2,
-            frac: w as i32 - 1,
-        };
-        let mut v = vec![("rsm", "rsqrt: m = x·4^-j (normalised x)", m)];
-        if self.spec.iters >= 1 {
-            let (y0, y) = (Sized::of(self.y0), Sized::of(self.y));
-            let y2 = Sized::of(self.y2);
-            let t = Sized::constant(3, 0).plus(Sized::of(self.xy2));
-            v.push(("rsyy0", "rsqrt step 1: y0·y0", y0.times(y0)));
-            v.push(("rsxy2", "rsqrt: m·y2", m.times(y2)));
-            v.push(("rst", "rsqrt: 3 - xy2", t));
-            v.push(("rsty0", "rsqrt step 1: (3 - xy2)·y0", t.times(y0)));
-            if self.spec.iters >= 2 {
-                v.push(("rsyy", "rsqrt step 2+: y·y", y.times(y)));
-                v.push(("rsty", "rsqrt step 2+: (3 - xy2)·y", t.times(y)));
-            }
-        }
-        v
     }
 }
 
