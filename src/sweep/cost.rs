@@ -54,11 +54,11 @@ pub fn bits(cfg: &DatapathConfig) -> Bits {
     }
     let latency = Datapath::new(cfg.clone()).map_or(0, |d| d.setup_latency());
     let len = bits_for(cfg.max_len);
-    // s_len, it_len, it_i, step, s_ovf, it_ovf, shadow_full, it_busy; an overflow flag counts
-    // only for a register the design computes (the others' flags are constant 0: no hardware)
+    // s_len, it_len, it_i, step, s_ovf, it_ovf, shadow_full, it_busy; no overflow flag counts
+    // for a register of a unit the design has not (it is constant 0: no hardware)
     let flags = REGISTERS
         .iter()
-        .filter(|r| r.uses.computed(&cfg.h, cfg.iter))
+        .filter(|r| !r.uses.absent_unit(&cfg.h, cfg.iter))
         .count() as u64;
     b.registers += 2 * len + cfg.counter_bits() as u64 + bits_for(latency) + 2 * flags + 2;
     for i in intermediates(cfg) {
@@ -131,10 +131,10 @@ mod tests {
                 }
             }
             // the RTL's two overflow-flag words have a bit for every register of the table;
-            // those of registers the design does not compute are constant 0, not counted
+            // those of a unit the design has not are constant 0, not counted
             let absent = rtl_model::config::REGISTERS
                 .iter()
-                .filter(|r| !r.uses.computed(&cfg.h, cfg.iter))
+                .filter(|r| r.uses.absent_unit(&cfg.h, cfg.iter))
                 .count() as u64;
             assert_eq!(
                 bits(&cfg).registers,

@@ -113,6 +113,12 @@ impl Uses {
     pub fn computed(self, h: &HMethod, iter: IterMethod) -> bool {
         matches!(self, Uses::Iter(_)) || self.by(h, iter)
     }
+
+    /// Whether the register belongs to a shared unit (`crate::units`) the design point does not
+    /// have, or does not run (no Newton step): the RTL's overflow flag for it is constant 0.
+    pub fn absent_unit(self, h: &HMethod, iter: IterMethod) -> bool {
+        matches!(self, Uses::RsqrtUnit | Uses::RsqrtNewton) && !self.by(h, iter)
+    }
 }
 
 /// The guard bits a register gets beyond `--frac F`'s fraction bits.
