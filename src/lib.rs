@@ -14,6 +14,7 @@ pub mod optimize;
 pub mod output;
 pub mod paper;
 pub mod progress;
+pub mod quantize;
 pub mod reference;
 pub mod render;
 pub mod rtl;

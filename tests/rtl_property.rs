@@ -4,13 +4,12 @@
 
 mod common;
 use common::*;
-use rand::{Rng, SeedableRng};
-use rand_chacha::ChaCha8Rng;
 use rtl_model::config::{DatapathConfig, Formats, HMethod, IterMethod, RegId};
 use rtl_model::fixed_point::{Format, OverflowMode, Rounding};
 use rtl_model::Datapath;
 use spanshade::golden::{write_set, GoldenParams};
 use spanshade::toolchain;
+use spanshade::workload::Prng;
 
 const POINTS: usize = 20;
 
@@ -40,25 +39,38 @@ A = "s7f3"
 "#,
 ];
 
+/// An integer in `lo ..= hi`.
+fn int(rng: &mut Prng, lo: i32, hi: i32) -> i32 {
+    lo + rng.u32_inclusive(0, (hi - lo) as u32) as i32
+}
+
+/// One of `items`.
+fn pick<T: Copy>(rng: &mut Prng, items: &[T]) -> T {
+    items[rng.u32_inclusive(0, items.len() as u32 - 1) as usize]
+}
+
+/// True with probability `p`.
+fn coin(rng: &mut Prng, p: f64) -> bool {
+    rng.f64_below(0.0, 1.0) < p
+}
+
 /// A random design point the RTL can build.
-fn design(rng: &mut ChaCha8Rng) -> Datapath {
+fn design(rng: &mut Prng) -> Datapath {
     loop {
-        let max_len = *[1u32, 2, 3, 5, 17, 33, 64]
-            .get(rng.gen_range(0..7))
-            .unwrap();
-        let frac = rng.gen_range(3..=18);
-        let gw = rng.gen_bool(0.5).then(|| rng.gen_range(0..=4));
-        let gd = rng.gen_bool(0.5).then(|| rng.gen_range(0..=8));
+        let max_len = pick(rng, &[1u32, 2, 3, 5, 17, 33, 64]);
+        let frac = int(rng, 3, 18) as u32;
+        let gw = coin(rng, 0.5).then(|| int(rng, 0, 4) as u32);
+        let gd = coin(rng, 0.5).then(|| int(rng, 0, 8) as u32);
         let Ok(mut formats) = Formats::from_frac(frac, gw, gd, max_len) else {
             continue;
         };
         // a few registers off the --frac rule: narrower, wider, other binary points
-        for _ in 0..rng.gen_range(0..=3) {
-            let r = RegId::ALL[rng.gen_range(0..RegId::ALL.len())];
+        for _ in 0..int(rng, 0, 3) {
+            let r = pick(rng, &RegId::ALL);
             let f = formats.get(r);
-            let w = (f.width() as i32 + rng.gen_range(-3..=2)).clamp(2, 64) as u32;
-            let fr = f.frac() + rng.gen_range(-2..=2);
-            let signed = if rng.gen_bool(0.15) {
+            let w = (f.width() as i32 + int(rng, -3, 2)).clamp(2, 64) as u32;
+            let fr = f.frac() + int(rng, -2, 2);
+            let signed = if coin(rng, 0.15) {
                 !f.is_signed()
             } else {
                 f.is_signed()
@@ -67,21 +79,21 @@ fn design(rng: &mut ChaCha8Rng) -> Datapath {
                 formats.set(r, nf);
             }
         }
-        let h = match rng.gen_range(0..3) {
+        let h = match int(rng, 0, 2) {
             0 => HMethod::Cheb2,
             1 => HMethod::Cheb3,
             _ => HMethod::Poly(
-                (0..rng.gen_range(2..=4))
-                    .map(|_| rng.gen_range(-1.2..1.2))
+                (0..int(rng, 2, 4))
+                    .map(|_| rng.f64_below(-1.2, 1.2))
                     .collect(),
             ),
         };
         let cfg = DatapathConfig {
             max_len,
             h,
-            iter: IterMethod::ALL[rng.gen_range(0..2)],
-            rounding: Rounding::ALL[rng.gen_range(0..3)],
-            overflow: OverflowMode::ALL[rng.gen_range(0..2)],
+            iter: pick(rng, IterMethod::ALL),
+            rounding: pick(rng, Rounding::ALL),
+            overflow: pick(rng, OverflowMode::ALL),
             formats,
         };
         let Ok(dp) = Datapath::new(cfg) else {
@@ -110,9 +122,9 @@ fn random_design_points_pass_their_own_golden_sets_in_icarus() {
     spanshade::output::stdout::note(&format!(
         "rtl property seed {seed} (SPANSHADE_RTL_SEED={seed} reproduces this run)"
     ));
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    let mut rng = Prng::seed_from_u64(seed);
     let mut points: Vec<(Datapath, u64)> = (0..POINTS)
-        .map(|_| (design(&mut rng), rng.gen_range(0..1u64 << 62)))
+        .map(|_| (design(&mut rng), rng.next_u64() >> 2))
         .collect();
     for toml in REGRESSIONS {
         let cfg = DatapathConfig::from_toml_str(toml).unwrap();

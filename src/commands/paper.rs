@@ -34,7 +34,7 @@ pub fn run(a: PaperArgs) -> anyhow::Result<()> {
     }
     let failed: Vec<&str> = rows
         .iter()
-        .filter(|r| r.holds == "no")
+        .filter(|r| r.holds == Some(false))
         .map(|r| r.id.as_str())
         .collect();
     if !failed.is_empty() {

@@ -29,7 +29,10 @@ pub fn hex_lines(words: &[i128], fmt: rtl_model::fixed_point::Format) -> String 
 }
 
 pub fn sha256_hex(bytes: &[u8]) -> String {
-    format!("{:x}", Sha256::digest(bytes))
+    Sha256::digest(bytes)
+        .iter()
+        .map(|b| format!("{b:02x}"))
+        .collect()
 }
 
 /// Run the model over the set's spans and write every file and the manifest into `dir`.

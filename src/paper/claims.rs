@@ -10,11 +10,7 @@ fn row(id: &str, claim: String, paper: Option<f64>, measured: f64) -> ClaimRow {
         claim,
         paper: paper.map(|p| p.to_string()).unwrap_or_default(),
         measured,
-        holds: match paper {
-            Some(p) if measured <= p => "yes".into(),
-            Some(_) => "no".into(),
-            None => String::new(),
-        },
+        holds: paper.map(|p| measured <= p),
     }
 }
 

@@ -56,6 +56,8 @@ pub struct ClaimRow {
     /// The paper's figure, empty where it gives none.
     pub paper: String,
     pub measured: f64,
-    /// `yes`, `no`, or empty where the paper gives no figure.
-    pub holds: String,
+    /// Whether the measurement meets the paper's figure; `None` where the paper gives none.
+    /// Spelled `yes`, `no` or blank only by the exporter.
+    #[serde(serialize_with = "crate::output::flags::ser_yes_no_blank")]
+    pub holds: Option<bool>,
 }

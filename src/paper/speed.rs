@@ -17,7 +17,7 @@ pub fn speed_rows(r: &Ratios) -> Vec<ClaimRow> {
         claim: format!("{claim} (indicative)"),
         paper: paper.to_string(),
         measured,
-        holds: if measured >= paper { "yes" } else { "no" }.into(),
+        holds: Some(measured >= paper),
     };
     vec![
         row(

@@ -75,7 +75,10 @@ pub struct SweepDefinition {
 impl SweepDefinition {
     pub fn digest(&self) -> String {
         let text = serde_json::to_string(self).expect("serializable");
-        format!("{:x}", Sha256::digest(text.as_bytes()))
+        Sha256::digest(text.as_bytes())
+            .iter()
+            .map(|b| format!("{b:02x}"))
+            .collect()
     }
 }
 

@@ -1,11 +1,32 @@
 //! How the iteration stage produces each pixel's normal.
 
 use serde::{Deserialize, Serialize};
-use std::fmt;
-use std::str::FromStr;
+use strum::VariantArray;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+/// Its name, `Display`, `FromStr` (any case) and variant list are strum's, from the variants'
+/// lowercase names; serde spells them the same.
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Eq,
+    Hash,
+    Serialize,
+    Deserialize,
+    Default,
+    strum::Display,
+    strum::IntoStaticStr,
+    strum::EnumString,
+    strum::VariantArray,
+)]
 #[serde(rename_all = "lowercase")]
+#[strum(
+    serialize_all = "lowercase",
+    ascii_case_insensitive,
+    parse_err_ty = UnknownIterMethod,
+    parse_err_fn = UnknownIterMethod::of
+)]
 pub enum IterMethod {
     /// Forward differences: N += W; W += D (two vector additions per pixel).
     #[default]
@@ -15,18 +36,9 @@ pub enum IterMethod {
 }
 
 impl IterMethod {
-    pub const ALL: [IterMethod; 2] = [IterMethod::Fdiff, IterMethod::Horner];
+    pub const ALL: &'static [IterMethod] = IterMethod::VARIANTS;
     pub fn name(self) -> &'static str {
-        match self {
-            IterMethod::Fdiff => "fdiff",
-            IterMethod::Horner => "horner",
-        }
-    }
-}
-
-impl fmt::Display for IterMethod {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
+        self.into()
     }
 }
 
@@ -34,12 +46,8 @@ impl fmt::Display for IterMethod {
 #[error("unknown iteration method `{0}`: expected fdiff or horner")]
 pub struct UnknownIterMethod(pub String);
 
-impl FromStr for IterMethod {
-    type Err = UnknownIterMethod;
-    fn from_str(s: &str) -> Result<Self, UnknownIterMethod> {
-        IterMethod::ALL
-            .into_iter()
-            .find(|m| m.name().eq_ignore_ascii_case(s.trim()))
-            .ok_or_else(|| UnknownIterMethod(s.to_string()))
+impl UnknownIterMethod {
+    fn of(given: &str) -> UnknownIterMethod {
+        UnknownIterMethod(given.to_string())
     }
 }

@@ -1,12 +1,33 @@
 //! Rounding and overflow modes, with their text forms (`trunc`, `nearest`, `even`; `wrap`, `sat`).
+//! The names, `Display`, `FromStr` (any case) and the variant lists are strum's, from the
+//! variants' lowercase names; serde spells them the same.
 
 use serde::{Deserialize, Serialize};
-use std::fmt;
-use std::str::FromStr;
+use strum::VariantArray;
 
 /// How bits below the destination LSB are dropped.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Eq,
+    Hash,
+    Serialize,
+    Deserialize,
+    Default,
+    strum::Display,
+    strum::IntoStaticStr,
+    strum::EnumString,
+    strum::VariantArray,
+)]
 #[serde(rename_all = "lowercase")]
+#[strum(
+    serialize_all = "lowercase",
+    ascii_case_insensitive,
+    parse_err_ty = ModeError,
+    parse_err_fn = ModeError::rounding
+)]
 pub enum Rounding {
     /// Toward −∞: drop the bits (`AC_TRN`).
     Trunc,
@@ -18,8 +39,28 @@ pub enum Rounding {
 }
 
 /// What happens to a value outside the destination range. Either way, the overflow is reported.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[derive(
+    Clone,
+    Copy,
+    Debug,
+    PartialEq,
+    Eq,
+    Hash,
+    Serialize,
+    Deserialize,
+    Default,
+    strum::Display,
+    strum::IntoStaticStr,
+    strum::EnumString,
+    strum::VariantArray,
+)]
 #[serde(rename_all = "lowercase")]
+#[strum(
+    serialize_all = "lowercase",
+    ascii_case_insensitive,
+    parse_err_ty = ModeError,
+    parse_err_fn = ModeError::overflow
+)]
 pub enum OverflowMode {
     /// Keep the low W bits (two's complement, `AC_WRAP`).
     Wrap,
@@ -29,23 +70,16 @@ pub enum OverflowMode {
 }
 
 impl Rounding {
-    pub const ALL: [Rounding; 3] = [Rounding::Trunc, Rounding::Nearest, Rounding::Even];
+    pub const ALL: &'static [Rounding] = Rounding::VARIANTS;
     pub fn name(self) -> &'static str {
-        match self {
-            Rounding::Trunc => "trunc",
-            Rounding::Nearest => "nearest",
-            Rounding::Even => "even",
-        }
+        self.into()
     }
 }
 
 impl OverflowMode {
-    pub const ALL: [OverflowMode; 2] = [OverflowMode::Wrap, OverflowMode::Sat];
+    pub const ALL: &'static [OverflowMode] = OverflowMode::VARIANTS;
     pub fn name(self) -> &'static str {
-        match self {
-            OverflowMode::Wrap => "wrap",
-            OverflowMode::Sat => "sat",
-        }
+        self.into()
     }
 }
 
@@ -55,45 +89,53 @@ impl OverflowMode {
 pub struct ModeError {
     pub kind: &'static str,
     pub given: String,
-    pub expected: &'static str,
+    pub expected: String,
 }
 
-impl FromStr for Rounding {
-    type Err = ModeError;
-    fn from_str(s: &str) -> Result<Self, ModeError> {
-        Rounding::ALL
-            .into_iter()
-            .find(|r| r.name() == s.trim().to_ascii_lowercase())
-            .ok_or_else(|| ModeError {
-                kind: "rounding",
-                given: s.to_string(),
-                expected: "trunc, nearest, even",
-            })
+impl ModeError {
+    fn new(kind: &'static str, given: &str, names: &[&'static str]) -> ModeError {
+        ModeError {
+            kind,
+            given: given.to_string(),
+            expected: names.join(", "),
+        }
+    }
+
+    fn rounding(given: &str) -> ModeError {
+        let names: Vec<&str> = Rounding::ALL.iter().map(|r| r.name()).collect();
+        ModeError::new("rounding", given, &names)
+    }
+
+    fn overflow(given: &str) -> ModeError {
+        let names: Vec<&str> = OverflowMode::ALL.iter().map(|r| r.name()).collect();
+        ModeError::new("overflow mode", given, &names)
     }
 }
 
-impl FromStr for OverflowMode {
-    type Err = ModeError;
-    fn from_str(s: &str) -> Result<Self, ModeError> {
-        OverflowMode::ALL
-            .into_iter()
-            .find(|r| r.name() == s.trim().to_ascii_lowercase())
-            .ok_or_else(|| ModeError {
-                kind: "overflow mode",
-                given: s.to_string(),
-                expected: "wrap, sat",
-            })
-    }
-}
+#[cfg(test)]
+mod tests {
+    use super::*;
 
-impl fmt::Display for Rounding {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-impl fmt::Display for OverflowMode {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
+    /// The spellings and messages the CLI, TOML and reports have always used.
+    #[test]
+    fn names_parse_and_errors_are_as_before() {
+        assert_eq!(
+            Rounding::ALL
+                .iter()
+                .map(|r| r.to_string())
+                .collect::<Vec<_>>(),
+            ["trunc", "nearest", "even"]
+        );
+        assert_eq!(OverflowMode::Sat.name(), "sat");
+        assert_eq!("EVEN".parse::<Rounding>(), Ok(Rounding::Even));
+        assert_eq!("Wrap".parse::<OverflowMode>(), Ok(OverflowMode::Wrap));
+        assert_eq!(
+            "up".parse::<Rounding>().unwrap_err().to_string(),
+            "unknown rounding `up`: expected one of trunc, nearest, even"
+        );
+        assert_eq!(
+            "clip".parse::<OverflowMode>().unwrap_err().to_string(),
+            "unknown overflow mode `clip`: expected one of wrap, sat"
+        );
     }
 }
