@@ -26,16 +26,16 @@ fn the_sets_cover_the_design_space() {
     use rtl_model::config::{HMethod, IterMethod};
     use rtl_model::fixed_point::{OverflowMode, Rounding};
     assert!(has(&|c| *c == rtl_model::DatapathConfig::default()));
-    for &r in Rounding::ALL {
+    for r in Rounding::ALL {
         assert!(has(&|c| c.rounding == r), "{r}");
     }
     for h in [HMethod::Exact, HMethod::Cheb2, HMethod::Cheb3] {
         assert!(has(&|c| c.h == h), "{h}");
     }
-    for &i in IterMethod::ALL {
+    for i in IterMethod::ALL {
         assert!(has(&|c| c.iter == i), "{i}");
     }
-    for &o in OverflowMode::ALL {
+    for o in OverflowMode::ALL {
         // a narrow point with overflows under each mode: N cannot hold 1.0
         assert!(
             has(&|c| c.overflow == o && c.formats[rtl_model::config::RegId::N].max_value() < 1.0),

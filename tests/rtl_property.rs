@@ -91,9 +91,9 @@ fn design(rng: &mut Prng) -> Datapath {
         let cfg = DatapathConfig {
             max_len,
             h,
-            iter: pick(rng, IterMethod::ALL),
-            rounding: pick(rng, Rounding::ALL),
-            overflow: pick(rng, OverflowMode::ALL),
+            iter: pick(rng, &IterMethod::ALL),
+            rounding: pick(rng, &Rounding::ALL),
+            overflow: pick(rng, &OverflowMode::ALL),
             formats,
         };
         let Ok(dp) = Datapath::new(cfg) else {

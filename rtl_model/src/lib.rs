@@ -32,3 +32,12 @@ pub mod fixed_point;
 
 pub use config::DatapathConfig;
 pub use datapath::Datapath;
+
+/// A strum variant list (`VARIANTS`) as an array of `COUNT` (the enums' `ALL` have always been
+/// arrays).
+pub(crate) const fn variants<T: Copy, const N: usize>(all: &[T]) -> [T; N] {
+    match all.first_chunk() {
+        Some(a) => *a,
+        None => panic!("COUNT is the number of VARIANTS"),
+    }
+}

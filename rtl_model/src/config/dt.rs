@@ -63,7 +63,7 @@ mod tests {
 
     #[test]
     fn the_needed_bits_are_the_least_that_hold_the_step() {
-        for &rounding in Rounding::ALL {
+        for rounding in Rounding::ALL {
             for max_len in [2u32, 3, 17, 255, 256, 257, 4096, 65536, 1 << 24] {
                 let f = dt_frac_needed(max_len, rounding);
                 let d = max_len as u64 - 1;

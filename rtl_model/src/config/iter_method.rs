@@ -1,7 +1,7 @@
 //! How the iteration stage produces each pixel's normal.
 
 use serde::{Deserialize, Serialize};
-use strum::VariantArray;
+use strum::{EnumCount, VariantArray};
 
 /// Its name, `Display`, `FromStr` (any case) and variant list are strum's, from the variants'
 /// lowercase names; serde spells them the same.
@@ -19,6 +19,7 @@ use strum::VariantArray;
     strum::IntoStaticStr,
     strum::EnumString,
     strum::VariantArray,
+    strum::EnumCount,
 )]
 #[serde(rename_all = "lowercase")]
 #[strum(
@@ -36,7 +37,7 @@ pub enum IterMethod {
 }
 
 impl IterMethod {
-    pub const ALL: &'static [IterMethod] = IterMethod::VARIANTS;
+    pub const ALL: [IterMethod; IterMethod::COUNT] = crate::variants(IterMethod::VARIANTS);
     pub fn name(self) -> &'static str {
         self.into()
     }

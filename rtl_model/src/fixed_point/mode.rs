@@ -3,7 +3,7 @@
 //! variants' lowercase names; serde spells them the same.
 
 use serde::{Deserialize, Serialize};
-use strum::VariantArray;
+use strum::{EnumCount, VariantArray};
 
 /// How bits below the destination LSB are dropped.
 #[derive(
@@ -20,6 +20,7 @@ use strum::VariantArray;
     strum::IntoStaticStr,
     strum::EnumString,
     strum::VariantArray,
+    strum::EnumCount,
 )]
 #[serde(rename_all = "lowercase")]
 #[strum(
@@ -53,6 +54,7 @@ pub enum Rounding {
     strum::IntoStaticStr,
     strum::EnumString,
     strum::VariantArray,
+    strum::EnumCount,
 )]
 #[serde(rename_all = "lowercase")]
 #[strum(
@@ -70,14 +72,14 @@ pub enum OverflowMode {
 }
 
 impl Rounding {
-    pub const ALL: &'static [Rounding] = Rounding::VARIANTS;
+    pub const ALL: [Rounding; Rounding::COUNT] = crate::variants(Rounding::VARIANTS);
     pub fn name(self) -> &'static str {
         self.into()
     }
 }
 
 impl OverflowMode {
-    pub const ALL: &'static [OverflowMode] = OverflowMode::VARIANTS;
+    pub const ALL: [OverflowMode; OverflowMode::COUNT] = crate::variants(OverflowMode::VARIANTS);
     pub fn name(self) -> &'static str {
         self.into()
     }
