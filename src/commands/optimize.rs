@@ -3,6 +3,7 @@
 use crate::design::DesignArgs;
 use crate::optimize::cost::CostModel;
 use crate::optimize::report::{RegisterRow, Summary};
+use crate::optimize::validate::validation_workload;
 use crate::optimize::{optimize, Outcome, Request, H_CANDIDATES};
 use crate::output::file::{check_writable, write_file};
 use crate::output::stdout::{note_raw, print};
@@ -12,7 +13,6 @@ use crate::search_args::{PoolArgs, TargetArgs, DEFAULT_TARGET_LSB8};
 use crate::sweep::evaluate::Prepared;
 use crate::sweep::row::Target;
 use crate::workload::args::WorkloadArgs;
-use crate::workload::WorkloadKind;
 use anyhow::{anyhow, bail};
 use rtl_model::config::RegId;
 use std::path::PathBuf;
@@ -141,7 +141,7 @@ pub fn run(a: OptimizeArgs) -> anyhow::Result<()> {
     let outcome = pool.install(|| -> anyhow::Result<Outcome> {
         let search_p = Prepared::new(search.build()?.as_ref());
         let validation = Prepared::new(
-            validation_for(&search, &search_p, validation)
+            validation_workload(&search, &search_p, validation)
                 .build()?
                 .as_ref(),
         );
@@ -200,19 +200,6 @@ pub fn run(a: OptimizeArgs) -> anyhow::Result<()> {
         note_raw(&text);
     }
     Ok(())
-}
-
-/// The validation workload's flags. A mesh has no seed to vary: its spans are validated
-/// against random spans up to the mesh's own largest angle and the unit's length instead.
-fn validation_for(search: &WorkloadArgs, prepared: &Prepared, v: WorkloadArgs) -> WorkloadArgs {
-    match search.workload {
-        WorkloadKind::Mesh(_) => WorkloadArgs {
-            workload: WorkloadKind::Random,
-            max_angle: prepared.max_angle_deg.clamp(1e-6, 179.0),
-            ..v
-        },
-        _ => v,
-    }
 }
 
 /// The register rows as the terminal shows them (empty cells as `-`).

@@ -6,9 +6,29 @@
 use super::goal::metric;
 use super::search::{Evaluator, Point};
 use super::space::Fracs;
+use crate::sweep::evaluate::Prepared;
+use crate::workload::args::WorkloadArgs;
+use crate::workload::WorkloadKind;
 use anyhow::bail;
 use rayon::prelude::*;
 use rtl_model::config::RegId;
+
+/// The validation workload's flags. A mesh has no seed to vary: its spans are validated
+/// against random spans up to the mesh's own largest angle and the unit's length instead.
+pub fn validation_workload(
+    search: &WorkloadArgs,
+    prepared: &Prepared,
+    v: WorkloadArgs,
+) -> WorkloadArgs {
+    match search.workload {
+        WorkloadKind::Mesh(_) => WorkloadArgs {
+            workload: WorkloadKind::Random,
+            max_angle: prepared.max_angle_deg.clamp(1e-6, 179.0),
+            ..v
+        },
+        _ => v,
+    }
+}
 
 /// The repaired answer: measured on the search workload, on the validation workload, and the
 /// registers given a bit back (in order).
