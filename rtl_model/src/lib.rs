@@ -28,6 +28,7 @@
 pub mod back;
 pub mod config;
 pub mod datapath;
+pub mod fit;
 pub mod fixed_point;
 
 pub use config::DatapathConfig;

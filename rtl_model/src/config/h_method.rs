@@ -1,5 +1,6 @@
 //! How the setup stage gets h = 1/sqrt(2(1 + r)): the ideal value, or a polynomial in r.
 
+use crate::fit::{FittedH, MAX_DEGREE};
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::str::FromStr;
@@ -9,7 +10,8 @@ pub const CHEB2: [f64; 3] = [0.705, -0.306, 0.103];
 /// The paper's 3rd-order Chebyshev fit on r ∈ [0, 1], ascending powers (c0 .. c3).
 pub const CHEB3: [f64; 4] = [0.707, -0.341, 0.193, -0.059];
 
-/// The h method. Text forms: `exact`, `cheb2`, `cheb3`, or `poly:c0,c1,...` (ascending powers).
+/// The h method. Text forms: `exact`, `cheb2`, `cheb3`, `poly:c0,c1,...` (ascending powers), or
+/// a fitted `minimaxN@DEG[+exact1]` (see [`crate::fit`]).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(try_from = "String", into = "String")]
 pub enum HMethod {
@@ -19,7 +21,13 @@ pub enum HMethod {
     Cheb3,
     /// User coefficients, ascending powers of r (for example a minimax fit).
     Poly(Vec<f64>),
+    /// A minimax fit made for the design point: float coefficients here, coefficient words
+    /// from the lattice search for the point's formats ([`crate::fit::lattice`]).
+    Fitted(FittedH),
 }
+
+/// Coefficients a polynomial h may have (degree 1 ..= [`MAX_DEGREE`]).
+pub const POLY_LEN: std::ops::RangeInclusive<usize> = 2..=MAX_DEGREE + 1;
 
 impl HMethod {
     /// The polynomial's coefficients in ascending powers, or `None` for `exact`.
@@ -29,6 +37,16 @@ impl HMethod {
             HMethod::Cheb2 => Some(&CHEB2),
             HMethod::Cheb3 => Some(&CHEB3),
             HMethod::Poly(c) => Some(c),
+            HMethod::Fitted(f) => Some(&f.coefficients),
+        }
+    }
+
+    /// How far (in `coef` LSBs) a coefficient word may sit from its float coefficient: 1/2
+    /// for a rounded polynomial, more for a fitted one (the lattice search moves words).
+    pub fn coef_error_lsb(&self) -> f64 {
+        match self {
+            HMethod::Fitted(_) => crate::fit::lattice::MAX_OFFSET as f64 + 0.5,
+            _ => 0.5,
         }
     }
 
@@ -49,11 +67,14 @@ impl HMethod {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum HMethodError {
     #[error(
-        "unknown h method `{0}`: expected exact, cheb2, cheb3 or poly:c0,c1,... (ascending powers)"
+        "unknown h method `{0}`: expected exact, cheb2, cheb3, poly:c0,c1,... (ascending powers) \
+         or minimaxN@DEG[+exact1]"
     )]
     Unknown(String),
-    #[error("h method `{0}`: a polynomial needs 2 to 8 finite coefficients")]
+    #[error("h method `{0}`: a polynomial needs 2 to 9 finite coefficients (degree 1 to 8)")]
     BadPoly(String),
+    #[error("h method {0}")]
+    Fit(String),
 }
 
 impl FromStr for HMethod {
@@ -64,6 +85,12 @@ impl FromStr for HMethod {
             "exact" => return Ok(HMethod::Exact),
             "cheb2" => return Ok(HMethod::Cheb2),
             "cheb3" => return Ok(HMethod::Cheb3),
+            l if l.starts_with("minimax") => {
+                return t
+                    .parse::<FittedH>()
+                    .map(HMethod::Fitted)
+                    .map_err(|e| HMethodError::Fit(e.to_string()))
+            }
             _ => {}
         }
         let Some(list) = t.strip_prefix("poly:") else {
@@ -72,7 +99,7 @@ impl FromStr for HMethod {
         let coeffs: Result<Vec<f64>, _> =
             list.split(',').map(|c| c.trim().parse::<f64>()).collect();
         match coeffs {
-            Ok(c) if (2..=8).contains(&c.len()) && c.iter().all(|v| v.is_finite()) => {
+            Ok(c) if POLY_LEN.contains(&c.len()) && c.iter().all(|v| v.is_finite()) => {
                 Ok(HMethod::Poly(c))
             }
             _ => Err(HMethodError::BadPoly(s.to_string())),
@@ -90,6 +117,7 @@ impl fmt::Display for HMethod {
                 let list: Vec<String> = c.iter().map(|v| v.to_string()).collect();
                 write!(f, "poly:{}", list.join(","))
             }
+            HMethod::Fitted(fit) => write!(f, "{fit}"),
         }
     }
 }
@@ -121,6 +149,16 @@ mod tests {
         ] {
             assert_eq!(h.to_string().parse::<HMethod>().unwrap(), h);
         }
+        let fitted: HMethod = "minimax3@60+exact1".parse().unwrap();
+        assert_eq!(fitted.to_string().parse::<HMethod>().unwrap(), fitted);
+        assert_eq!(fitted.steps(), 3);
+        assert!("minimax9@60"
+            .parse::<HMethod>()
+            .unwrap_err()
+            .to_string()
+            .contains("degree 9"));
+        assert!("poly:1,2,3,4,5,6,7,8,9".parse::<HMethod>().is_ok());
+        assert!("poly:1,2,3,4,5,6,7,8,9,10".parse::<HMethod>().is_err());
         assert!("cheb4".parse::<HMethod>().is_err());
         assert!("poly:1".parse::<HMethod>().is_err());
         assert!("poly:1,x".parse::<HMethod>().is_err());

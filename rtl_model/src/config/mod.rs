@@ -68,7 +68,7 @@ pub enum ConfigError {
         max_len: u32,
         needs: u32,
     },
-    #[error("h {0}: a polynomial needs 2 to 8 finite coefficients")]
+    #[error("h {0}: a polynomial needs 2 to 9 finite coefficients (degree 1 to 8)")]
     BadPoly(String),
     #[error("invalid design point TOML: {0}")]
     Toml(String),
@@ -109,7 +109,7 @@ impl DatapathConfig {
         }
         // The same rule as the text parser's (`poly:c0,c1,..`), for configs built in code.
         if let HMethod::Poly(c) = &self.h {
-            if !(2..=8).contains(&c.len()) || !c.iter().all(|v| v.is_finite()) {
+            if !h_method::POLY_LEN.contains(&c.len()) || !c.iter().all(|v| v.is_finite()) {
                 return Err(ConfigError::BadPoly(format!("{:?}", c)));
             }
         }

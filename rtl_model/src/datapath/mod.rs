@@ -118,7 +118,7 @@ pub use overflow::SpanOverflow;
 pub use regs::{IterRegs, Regs, SetupRegs};
 pub use span::{SpanError, SpanInput, Vec3Raw};
 
-use crate::config::{ConfigError, DatapathConfig, RegId, NREG};
+use crate::config::{ConfigError, DatapathConfig, HMethod, RegId, NREG};
 use crate::fixed_point::{quantize_raw, Exact, Format, Fx, OverflowMode, Rounding};
 
 /// A setup clock.
@@ -170,11 +170,21 @@ impl Datapath {
         let fmt = *cfg.formats.all();
         let mut coef = Vec::new();
         let mut coef_overflows = 0;
-        for &c in cfg.h.coefficients().unwrap_or(&[]) {
-            let (x, o) = Fx::from_f64(c, cfg.formats[RegId::Coef], cfg.overflow)
-                .expect("coefficients are finite (checked when parsed)");
-            coef.push(x.raw());
-            coef_overflows += o as u32;
+        // A fitted h gets the lattice search's words for this point's formats; where the
+        // search cannot run, its float coefficients are rounded like any polynomial's.
+        let fitted = match &cfg.h {
+            HMethod::Fitted(f) => crate::fit::lattice::coefficient_words(f, &cfg).ok(),
+            _ => None,
+        };
+        if let Some(words) = fitted {
+            coef = words.to_vec();
+        } else {
+            for &c in cfg.h.coefficients().unwrap_or(&[]) {
+                let (x, o) = Fx::from_f64(c, cfg.formats[RegId::Coef], cfg.overflow)
+                    .expect("coefficients are finite (checked when parsed)");
+                coef.push(x.raw());
+                coef_overflows += o as u32;
+            }
         }
         let mut schedule = vec![SetupStep::Prep];
         schedule.extend((0..cfg.h.steps()).map(SetupStep::H));

@@ -1,6 +1,6 @@
 //! The setup stage's steps: one function per clock, shared by both drivers.
 
-use super::{add, mul, sub, Datapath, SetupRegs, SetupStep};
+use super::{add, mul, sub, Datapath, SetupRegs, SetupStep, SpanOverflow};
 use crate::config::RegId;
 use crate::fixed_point::{reciprocal_raw, Exact, Fx};
 
@@ -82,11 +82,32 @@ impl Datapath {
         } else {
             self.ex(RegId::H, s.h)
         };
-        let e = add(
-            mul(acc, self.ex(RegId::R, s.r)),
-            self.ex(RegId::Coef, coef[n - 1 - j]),
-        );
-        s.h = self.q(RegId::H, e, &mut s.ovf, cycle);
+        s.h = self.horner_step(acc, s.r, coef[n - 1 - j], &mut s.ovf, cycle);
+    }
+
+    /// One Horner step of h: `q_h(acc·r + c)`.
+    fn horner_step(&self, acc: Exact, r: i128, c: i128, ovf: &mut SpanOverflow, cycle: u32) -> i128 {
+        let e = add(mul(acc, self.ex(RegId::R, r)), self.ex(RegId::Coef, c));
+        self.q(RegId::H, e, ovf, cycle)
+    }
+
+    /// h of the r word `r` by this design's h steps, with the coefficient words `coef`
+    /// (ascending powers, raw in `coef`, at least two) in place of its own: the setup stage's
+    /// h for that r, and whether a step overflowed h. The fit of h ([`crate::fit`]) searches
+    /// coefficient words with it, so that what it reports is what the datapath computes.
+    pub fn horner_h(&self, coef: &[i128], r: i128) -> (i128, bool) {
+        let n = coef.len() - 1;
+        let mut ovf = SpanOverflow::default();
+        let mut h = 0;
+        for j in 0..n {
+            let acc = if j == 0 {
+                self.ex(RegId::Coef, coef[n])
+            } else {
+                self.ex(RegId::H, h)
+            };
+            h = self.horner_step(acc, r, coef[n - 1 - j], &mut ovf, 1);
+        }
+        (h, ovf.total() > 0)
     }
 
     /// The ideal h of r's exact value, in f64 (correctly rounded sqrt and divide), then rounded.
