@@ -21,6 +21,8 @@ pub enum Command {
     Quantize(commands::quantize::QuantizeArgs),
     /// Reproduce the paper's accuracy claims side by side, computed.
     Paper(commands::paper::PaperArgs),
+    /// Design h's polynomial: float minimax (Remez), then the best coef words under the datapath's rounding.
+    FitH(commands::fit_h::FitHArgs),
     /// Run one span through the datapath and print every pixel beside slerp.
     Span(commands::span::SpanArgs),
     /// Word-width exploration: sweep register formats against slerp (no flags: the embedded default).
@@ -65,6 +67,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Quantize(a) => commands::quantize::run(a),
         Command::Paper(a) => commands::paper::run(a),
+        Command::FitH(a) => commands::fit_h::run(a),
         Command::Span(a) => commands::span::run(a),
         Command::Config(a) => commands::config::run(a),
         Command::Sweep(a) => commands::sweep::run(*a),

@@ -7,6 +7,7 @@ pub mod cli;
 pub mod commands;
 pub mod design;
 pub mod error;
+pub mod fit_h;
 pub mod golden;
 pub mod mesh;
 pub mod metrics;

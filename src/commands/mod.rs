@@ -2,6 +2,7 @@
 
 pub mod completions;
 pub mod config;
+pub mod fit_h;
 pub mod golden;
 pub mod man;
 pub mod merge;

@@ -40,6 +40,7 @@
 
 use crate::reference::errors::errors_up_to;
 use rtl_model::config::{DatapathConfig, HMethod, IterMethod, RegId, NREG};
+use rtl_model::fit::lattice::coef_word_error;
 use rtl_model::fixed_point::{Format, Rounding};
 
 /// The float algorithm's ranges and error over span angles up to ψmax.
@@ -199,7 +200,11 @@ fn analyse(
             e
         }
         Some(c) => {
-            let e_c = eps(f[RegId::Coef], FROM_F64, Rounding::Even);
+            // half an LSB for rounded words; a fitted h's lattice words may sit further
+            let e_c = match cfg.h {
+                HMethod::Fitted(_) => coef_word_error(cfg).unwrap_or(f64::INFINITY),
+                _ => eps(f[RegId::Coef], FROM_F64, Rounding::Even),
+            };
             let c_max = c.iter().fold(0.0f64, |m, &x| m.max(x.abs()));
             need.note(RegId::Coef, c_max + e_c, false);
             let n = c.len() - 1;

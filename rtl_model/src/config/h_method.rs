@@ -41,15 +41,6 @@ impl HMethod {
         }
     }
 
-    /// How far (in `coef` LSBs) a coefficient word may sit from its float coefficient: 1/2
-    /// for a rounded polynomial, more for a fitted one (the lattice search moves words).
-    pub fn coef_error_lsb(&self) -> f64 {
-        match self {
-            HMethod::Fitted(_) => crate::fit::lattice::MAX_OFFSET as f64 + 0.5,
-            _ => 0.5,
-        }
-    }
-
     /// Horner steps the setup stage spends on h (one clock each; `exact` takes one clock).
     pub fn steps(&self) -> usize {
         self.coefficients().map_or(1, |c| c.len() - 1).max(1)

@@ -29,8 +29,8 @@ use crate::Datapath;
 use std::collections::HashMap;
 use std::sync::{Arc, Mutex, OnceLock};
 
-/// No coefficient word moves further than this from its rounded value (keeps the static
-/// bound's coefficient error known: `MAX_OFFSET + 1/2` LSB of `coef`).
+/// No coefficient word moves further than this from its rounded value (so a fitted h's words
+/// stay within `MAX_OFFSET + 1/2` LSBs of its float coefficients).
 pub const MAX_OFFSET: i128 = 8;
 const BOX_BUDGET: usize = 4_000;
 pub const ROUNDS: usize = 4;
@@ -361,6 +361,26 @@ pub fn search(spec: &FitSpec, float: &[f64], cfg: &DatapathConfig) -> Result<Lat
         k,
         r_words: full.words,
         r_measured: full.r.len() as u64,
+    })
+}
+
+/// The largest distance between a polynomial h's coefficient words at `cfg` and its float
+/// coefficients (what the static error bound must allow for): at most half an LSB of `coef`
+/// for a rounded polynomial, the measured distance for a fitted one. `None` for `exact` h.
+pub fn coef_word_error(cfg: &DatapathConfig) -> Option<f64> {
+    let c = cfg.h.coefficients()?;
+    let lsb = cfg.formats[RegId::Coef].lsb();
+    let words = match &cfg.h {
+        HMethod::Fitted(f) => coefficient_words(f, cfg).ok(),
+        _ => None,
+    };
+    Some(match words {
+        Some(w) => w
+            .iter()
+            .zip(c)
+            .map(|(&w, &c)| (w as f64 * lsb - c).abs())
+            .fold(0.0, f64::max),
+        None => lsb / 2.0,
     })
 }
 

@@ -111,6 +111,7 @@ impl Problem {
     fn refine(&self, c: &[f64], lo: f64, hi: f64, s: f64) -> f64 {
         let g = (5f64.sqrt() - 1.0) / 2.0;
         let f = |x: f64| s * self.err(c, x);
+        let (a, b) = (lo, hi);
         let (mut lo, mut hi) = (lo, hi);
         let mut x1 = hi - g * (hi - lo);
         let mut x2 = lo + g * (hi - lo);
@@ -130,8 +131,9 @@ impl Problem {
                 f1 = f(x1);
             }
         }
-        // the maximum may sit on an end of the bracket (an end of the interval)
-        [(lo + hi) / 2.0, lo, hi]
+        // the maximum may sit on an end of the bracket (an end of the interval): then the
+        // end itself, not a point within rounding of it
+        [a, b, (lo + hi) / 2.0]
             .into_iter()
             .fold((f64::NEG_INFINITY, lo), |(bf, bx), x| {
                 let v = f(x);
