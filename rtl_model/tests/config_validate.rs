@@ -13,7 +13,8 @@ fn a_bad_polynomial_built_in_code_is_an_error_not_a_panic() {
         vec![0.7],
         vec![f64::NAN, 1.0],
         vec![0.5, f64::INFINITY],
-        vec![0.1; 9],
+        // degree 8 (9 coefficients) is the highest
+        vec![0.1; 10],
     ] {
         let cfg = DatapathConfig {
             h: HMethod::Poly(c.clone()),

@@ -15,7 +15,12 @@ pub struct FitHArgs {
     #[arg(long, value_name = "N")]
     pub degree: i64,
     /// The largest span angle: the fit is on r in [cos(DEG), 1], 0 < DEG < 180.
-    #[arg(long, value_name = "DEG", default_value_t = 90.0, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "DEG",
+        default_value_t = 90.0,
+        allow_negative_numbers = true
+    )]
     pub angle_max: f64,
     /// h(1) = 1/2 exactly (parallel normals shade exactly): fits p(r) = 1/2 + (r - 1)·q(r).
     #[arg(long)]
@@ -50,9 +55,10 @@ pub fn run(a: FitHArgs) -> anyhow::Result<()> {
         cfg.formats.set(RegId::Coef, f);
         cfg.validate().map_err(|e| anyhow!("--coef {f}: {e}"))?;
     }
-    let coef_flag = a
-        .coef
-        .map_or_else(|| format!("coef {}", cfg.formats[RegId::Coef]), |f| format!("--coef {f}"));
+    let coef_flag = a.coef.map_or_else(
+        || format!("coef {}", cfg.formats[RegId::Coef]),
+        |f| format!("--coef {f}"),
+    );
     let report = fit_h(&spec, &cfg).map_err(|e| anyhow!("{coef_flag}: {e}"))?;
     if !report.remez.converged {
         crate::output::stdout::note(&format!(

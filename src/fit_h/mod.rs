@@ -108,7 +108,8 @@ pub fn fit_h(spec: &FitSpec, cfg: &DatapathConfig) -> anyhow::Result<FitReport> 
     };
     let paper = paper
         .map(|(name, c)| -> anyhow::Result<(Paper, Measured)> {
-            let words = lattice::round_words(c, cfg).map_err(|e| anyhow!("the paper's {name}: {e}"))?;
+            let words =
+                lattice::round_words(c, cfg).map_err(|e| anyhow!("the paper's {name}: {e}"))?;
             let m = lattice::measure(spec, &words, cfg)?;
             let p = Paper {
                 method: name.to_string(),

@@ -73,6 +73,16 @@ struct ErrorRow {
     measured: String,
 }
 
+/// r's low end: as given where short (0, 0.5), else 6 digits.
+fn short(v: f64) -> String {
+    let s = v.to_string();
+    if s.len() <= 8 {
+        s
+    } else {
+        human_f64(v)
+    }
+}
+
 fn yes(b: bool) -> &'static str {
     if b {
         "yes"
@@ -86,7 +96,7 @@ fn table(r: &FitReport) -> anyhow::Result<Vec<u8>> {
     out += &format!(
         "h(r) = 1/sqrt(2(1 + r)), degree {}, r in [{}, 1] (psi_max {} deg){}\n",
         r.degree,
-        human_f64(r.r_lo),
+        short(r.r_lo),
         r.angle_max_deg,
         if r.exact_at_1 { ", h(1) = 1/2" } else { "" }
     );
@@ -121,7 +131,7 @@ fn table(r: &FitReport) -> anyhow::Result<Vec<u8>> {
         ErrorRow {
             polynomial: "float minimax".into(),
             max_err: r.max_err_float,
-            measured: format!("float, on [{}, 1]", human_f64(r.r_lo)),
+            measured: format!("float, on [{}, 1]", short(r.r_lo)),
         },
         ErrorRow {
             polynomial: format!("rounded into {}", r.coef_format),
@@ -144,8 +154,8 @@ fn table(r: &FitReport) -> anyhow::Result<Vec<u8>> {
     out.push('\n');
     out += &String::from_utf8(render(OutputFormat::Table, &rows)?)?;
     out += &format!(
-        "datapath: the setup stage's Horner steps at {} r words of the interval, against the\n\
-         ideal h of each word; the lattice search scored {} candidates\n",
+        "datapath: the setup stage's Horner steps at {} r words of the interval,\n\
+         against the ideal h of each word; the lattice search scored {} candidates\n",
         r.r_measured, r.candidates
     );
     if r.r_measured < r.r_words {

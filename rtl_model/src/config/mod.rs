@@ -108,7 +108,16 @@ impl DatapathConfig {
             return Err(ConfigError::MaxLen(self.max_len.into()));
         }
         // The same rule as the text parser's (`poly:c0,c1,..`), for configs built in code.
-        if let HMethod::Poly(c) = &self.h {
+        let poly = match &self.h {
+            HMethod::Poly(c) => Some(c),
+            // a fitted h built in code: its float coefficients are the degree's
+            HMethod::Fitted(f) if f.coefficients.len() != f.spec.degree + 1 => {
+                return Err(ConfigError::BadPoly(format!("{} {:?}", f, f.coefficients)));
+            }
+            HMethod::Fitted(f) => Some(&f.coefficients),
+            _ => None,
+        };
+        if let Some(c) = poly {
             if !h_method::POLY_LEN.contains(&c.len()) || !c.iter().all(|v| v.is_finite()) {
                 return Err(ConfigError::BadPoly(format!("{:?}", c)));
             }

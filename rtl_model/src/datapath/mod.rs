@@ -21,7 +21,9 @@
 //!    `len = 1` is 0.
 //! 2. **h**, one clock per Horner step. For a polynomial `c0 + c1·r + … + cn·rⁿ` the coefficients
 //!    are ROM constants, rounded to nearest-even into `coef` when the design is built (an
-//!    overflow there counts against `coef` in every span, at the first h cycle). Step 1:
+//!    overflow there counts against `coef` in every span, at the first h cycle; a fitted
+//!    `minimaxN@DEG` h takes the words [`crate::fit::lattice`] searched for this design
+//!    point instead, rounding only where the search cannot run). Step 1:
 //!    `h = q_h(cn·r + c(n-1))`; step j: `h = q_h(h·r + c(n-j))`; n steps in all (cheb2: 2,
 //!    cheb3: 3). For `exact` h, one step: `h = q_h(1/sqrt(2(1 + r)))` where the ideal value is
 //!    evaluated in IEEE-754 double precision from r's exact value (two correctly rounded

@@ -86,7 +86,14 @@ impl Datapath {
     }
 
     /// One Horner step of h: `q_h(acc·r + c)`.
-    fn horner_step(&self, acc: Exact, r: i128, c: i128, ovf: &mut SpanOverflow, cycle: u32) -> i128 {
+    fn horner_step(
+        &self,
+        acc: Exact,
+        r: i128,
+        c: i128,
+        ovf: &mut SpanOverflow,
+        cycle: u32,
+    ) -> i128 {
         let e = add(mul(acc, self.ex(RegId::R, r)), self.ex(RegId::Coef, c));
         self.q(RegId::H, e, ovf, cycle)
     }

@@ -285,10 +285,9 @@ pub fn search(spec: &FitSpec, float: &[f64], cfg: &DatapathConfig) -> Result<Lat
         }
     };
     let admissible = |c: &[i128]| {
-        c.iter()
-            .zip(&rounded)
-            .all(|(&x, &r0)| (x - r0).abs() <= MAX_OFFSET && (fmt.min_raw()..=fmt.max_raw()).contains(&x))
-            && one.as_ref().is_none_or(|o| o.holds(&dp, c))
+        c.iter().zip(&rounded).all(|(&x, &r0)| {
+            (x - r0).abs() <= MAX_OFFSET && (fmt.min_raw()..=fmt.max_raw()).contains(&x)
+        }) && one.as_ref().is_none_or(|o| o.holds(&dp, c))
     };
     let free: Vec<usize> = if spec.exact_at_1 {
         (1..=n).collect()
@@ -303,7 +302,8 @@ pub fn search(spec: &FitSpec, float: &[f64], cfg: &DatapathConfig) -> Result<Lat
     constrain(&mut best);
     let mut hot: Vec<usize> = Vec::new();
     let mut best_err = if admissible(&best) {
-        grid.score(&dp, &best, &mut hot, f64::INFINITY).unwrap_or(f64::INFINITY)
+        grid.score(&dp, &best, &mut hot, f64::INFINITY)
+            .unwrap_or(f64::INFINITY)
     } else {
         f64::INFINITY
     };
@@ -454,11 +454,19 @@ mod tests {
             let cfg = cfg_with(&over);
             for (n, deg) in [(1, 90.0), (2, 90.0), (3, 90.0), (2, 60.0), (3, 45.0)] {
                 let r = fit(n, deg, false, &cfg).unwrap();
-                assert!(r.lattice.max_err <= r.rounded.max_err, "{over:?} {n} {deg}: {r:?}");
+                assert!(
+                    r.lattice.max_err <= r.rounded.max_err,
+                    "{over:?} {n} {deg}: {r:?}"
+                );
                 assert_eq!(r.lattice.h_overflows, 0);
                 strictly_better += (r.lattice.max_err < r.rounded.max_err) as u32;
                 // every word stays within MAX_OFFSET of its rounded value
-                assert!(r.lattice.raw.iter().zip(&r.rounded.raw).all(|(a, b)| (a - b).abs() <= MAX_OFFSET));
+                assert!(r
+                    .lattice
+                    .raw
+                    .iter()
+                    .zip(&r.rounded.raw)
+                    .all(|(a, b)| (a - b).abs() <= MAX_OFFSET));
             }
         }
         assert!(strictly_better >= 5, "{strictly_better}");
@@ -481,7 +489,10 @@ mod tests {
         // the paper's own polynomials, in the same datapath, miss their claims
         let paper2 = measure(&spec(2), &round_words(&CHEB2, &cfg).unwrap(), &cfg).unwrap();
         let paper3 = measure(&spec(3), &round_words(&CHEB3, &cfg).unwrap(), &cfg).unwrap();
-        assert!(paper2.max_err > 0.002 && paper3.max_err > 0.00038, "{paper2:?} {paper3:?}");
+        assert!(
+            paper2.max_err > 0.002 && paper3.max_err > 0.00038,
+            "{paper2:?} {paper3:?}"
+        );
         assert!(two.lattice.max_err < paper2.max_err && three.lattice.max_err < paper3.max_err);
         // all of r's 2^14 + 1 words of [0, 1] were measured
         assert_eq!((three.r_words, three.r_measured), (16385, 16385));
@@ -498,7 +509,9 @@ mod tests {
         // parallel normals: r = 1, h = 1/2 exactly (2^13 in s16f14)
         let dp = Datapath::new(cfg).unwrap();
         assert_eq!(dp.coefficients().0, &r.lattice.raw[..]);
-        let span = dp.span_from_f64([0.0, 0.0, 1.0], [0.0, 0.0, 1.0], 4).unwrap();
+        let span = dp
+            .span_from_f64([0.0, 0.0, 1.0], [0.0, 0.0, 1.0], 4)
+            .unwrap();
         let mut s = SetupRegs::accept(&span, 0);
         for k in 0..dp.schedule().len() {
             dp.setup_step(k, &mut s);
@@ -521,7 +534,10 @@ mod tests {
         };
         let again = coefficient_words(f, &cfg).unwrap();
         assert_eq!(&again[..], &r.lattice.raw[..]);
-        for (nl, np) in [([1.0, 0.0, 0.0], [0.6, 0.8, 0.0]), ([0.0, 1.0, 0.0], [0.0, 0.8, 0.6])] {
+        for (nl, np) in [
+            ([1.0, 0.0, 0.0], [0.6, 0.8, 0.0]),
+            ([0.0, 1.0, 0.0], [0.0, 0.8, 0.6]),
+        ] {
             let span: SpanInput = dp.span_from_f64(nl, np, 5).unwrap();
             let mut s = SetupRegs::accept(&span, 0);
             for k in 0..dp.schedule().len() {

@@ -147,7 +147,8 @@ impl FromStr for FittedH {
         let (deg, angle) = rest.split_once('@').unwrap_or((rest, "90"));
         let degree: usize = deg.parse().map_err(|_| bad())?;
         let angle: f64 = angle.parse().map_err(|_| bad())?;
-        let spec = FitSpec::new(degree, angle, exact).map_err(|e| FitNameError::Fit(s.into(), e))?;
+        let spec =
+            FitSpec::new(degree, angle, exact).map_err(|e| FitNameError::Fit(s.into(), e))?;
         FittedH::new(spec).map_err(|e| FitNameError::Fit(s.into(), e))
     }
 }
@@ -163,7 +164,10 @@ mod tests {
             assert_eq!(f.to_string(), name);
             assert_eq!(f.to_string().parse::<FittedH>().unwrap(), f);
         }
-        assert_eq!("minimax3".parse::<FittedH>().unwrap().spec.angle_max_deg, 90.0);
+        assert_eq!(
+            "minimax3".parse::<FittedH>().unwrap().spec.angle_max_deg,
+            90.0
+        );
         for (bad, says) in [
             ("minimax0@90", "degree 0"),
             ("minimax9@90", "degree 9"),

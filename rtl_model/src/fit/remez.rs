@@ -224,11 +224,12 @@ fn gauss(mut a: Vec<Vec<f64>>) -> Option<Vec<f64>> {
             return None;
         }
         a.swap(col, piv);
-        for row in col + 1..n {
-            let f = a[row][col] / a[col][col];
-            for k in col..=n {
-                let v = a[col][k];
-                a[row][k] -= f * v;
+        let (top, rest) = a.split_at_mut(col + 1);
+        let pivot = &top[col];
+        for row in rest.iter_mut() {
+            let f = row[col] / pivot[col];
+            for (x, &p) in row[col..].iter_mut().zip(&pivot[col..]) {
+                *x -= f * p;
             }
         }
     }
@@ -344,7 +345,10 @@ pub fn minimax(degree: usize, a: f64, exact_at_1: bool) -> Option<Minimax> {
         }
         let e_max = ext.iter().map(|e| e.err.abs()).fold(0.0, f64::max);
         let sel = select(ext, k);
-        let e_min = sel.iter().map(|e| e.err.abs()).fold(f64::INFINITY, f64::min);
+        let e_min = sel
+            .iter()
+            .map(|e| e.err.abs())
+            .fold(f64::INFINITY, f64::min);
         spread = e_max - e_min;
         xs = sel.iter().map(|e| e.r).collect();
         reference = sel;
@@ -400,7 +404,10 @@ mod tests {
         // the ends of the interval are extrema of a free fit
         assert!(m.extrema[0].r.abs() < 1e-9 && (m.extrema[3].r - 1.0).abs() < 1e-9);
         let e = m.extrema[0].err.abs();
-        assert!(m.extrema.iter().all(|x| (x.err.abs() - e).abs() < 1e-9 * e + 1e-15));
+        assert!(m
+            .extrema
+            .iter()
+            .all(|x| (x.err.abs() - e).abs() < 1e-9 * e + 1e-15));
         // the minimax error is the largest anywhere
         assert!((m.max_err - e).abs() < 1e-6 * e);
         // the paper's cheb2 claim (0.002) is beaten by the minimax fit
