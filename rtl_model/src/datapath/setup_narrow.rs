@@ -232,7 +232,8 @@ impl HPlan {
     fn of(dp: &Datapath, r: Bound) -> Option<HPlan> {
         match &dp.config().h {
             HMethod::Exact => Some(HPlan::Exact),
-            HMethod::Cheb2 | HMethod::Cheb3 | HMethod::Poly(_) => {
+            // a fitted h is a polynomial: its words are in dp.coefficients() like any other
+            HMethod::Cheb2 | HMethod::Cheb3 | HMethod::Poly(_) | HMethod::Fitted(_) => {
                 let (coef, _) = dp.coefficients();
                 let c = Bound::reg(dp.format(RegId::Coef), r.limit)?;
                 let h = Bound::reg(dp.format(RegId::H), r.limit)?;
@@ -252,7 +253,11 @@ impl HPlan {
 /// Whether the setup stage's h method is one the `i64` setup paths implement.
 pub(super) fn knows_h(h: &HMethod) -> bool {
     match h {
-        HMethod::Exact | HMethod::Cheb2 | HMethod::Cheb3 | HMethod::Poly(_) => true,
+        HMethod::Exact
+        | HMethod::Cheb2
+        | HMethod::Cheb3
+        | HMethod::Poly(_)
+        | HMethod::Fitted(_) => true,
     }
 }
 

@@ -545,6 +545,19 @@ mod tests {
             }
             assert_eq!(dp.horner_h(dp.coefficients().0, s.r), (s.h, false));
         }
+        // the batch driver's fast setup paths run a fitted h as the poly of its words
+        let lsb = cfg.formats[RegId::Coef].lsb();
+        let poly = Datapath::new(DatapathConfig {
+            h: HMethod::Poly(r.lattice.raw.iter().map(|&w| w as f64 * lsb).collect()),
+            ..cfg.clone()
+        })
+        .unwrap();
+        let span = dp
+            .span_from_f64([1.0, 0.0, 0.0], [0.6, 0.8, 0.0], 40)
+            .unwrap();
+        let (mut a, mut b) = (Vec::new(), Vec::new());
+        assert_eq!(dp.run_span(&span, &mut a), poly.run_span(&span, &mut b));
+        assert_eq!(a, b);
     }
 
     #[test]
