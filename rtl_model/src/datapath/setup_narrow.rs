@@ -232,6 +232,8 @@ impl HPlan {
     fn of(dp: &Datapath, r: Bound) -> Option<HPlan> {
         match &dp.config().h {
             HMethod::Exact => Some(HPlan::Exact),
+            // the rsqrt unit (units/rsqrt.rs) runs on the general steps
+            HMethod::Rsqrt { .. } => None,
             // a fitted h is a polynomial: its words are in dp.coefficients() like any other
             HMethod::Cheb2 | HMethod::Cheb3 | HMethod::Poly(_) | HMethod::Fitted(_) => {
                 let (coef, _) = dp.coefficients();
@@ -258,6 +260,8 @@ pub(super) fn knows_h(h: &HMethod) -> bool {
         | HMethod::Cheb3
         | HMethod::Poly(_)
         | HMethod::Fitted(_) => true,
+        // the rsqrt unit's steps are the general path's (units/rsqrt.rs)
+        HMethod::Rsqrt { .. } => false,
     }
 }
 
@@ -397,6 +401,8 @@ impl NarrowSetup {
             q: w(x.q),
             w0: w(x.w0),
             d: w(x.d),
+            // no rsqrt unit on this path (HPlan::of)
+            rs: Default::default(),
             ovf,
         }
     }
