@@ -29,6 +29,7 @@
 pub mod back;
 pub mod config;
 pub mod datapath;
+pub mod fit;
 pub mod fixed_point;
 pub mod units;
 
