@@ -257,11 +257,60 @@ fn bad_sweep_flags_are_named_and_exit_2() {
         (vec!["--output", "/nonexistent-dir/x.csv"], "--output"),
         (vec!["--plot", "x.gif"], "--plot"),
         (vec!["--h", "cheb7"], "--h"),
+        (vec!["--h", "exact,rsqrt:13,1"], "seed bits 2 to 12"),
+        (vec!["--h", "rsqrt:6,5"], "Newton steps 0 to 4"),
     ] {
         let mut a = vec!["sweep"];
         a.extend(args);
         assert_fails_naming(&a, 2, needle);
     }
+}
+
+/// The rsqrt unit is a sweep axis beside the other h methods (`rsqrt:S,I` keeps its comma), its
+/// formats are columns, and its error falls with the register bits.
+#[test]
+fn rsqrt_h_methods_sweep_beside_exact() {
+    let o = spanshade(&[
+        "sweep",
+        "--spans",
+        "40",
+        "--max-len",
+        "32",
+        "--frac",
+        "8,14",
+        "--h",
+        "exact,rsqrt:6,1,rsqrt:8,2",
+        "--format",
+        "csv",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let (h, rows) = csv_records(&stdout(&o));
+    let hs: Vec<&str> = rows.iter().map(|r| &r[col(&h, "h")]).collect();
+    assert_eq!(
+        hs,
+        [
+            "exact",
+            "rsqrt:6,1",
+            "rsqrt:8,2",
+            "exact",
+            "rsqrt:6,1",
+            "rsqrt:8,2"
+        ]
+    );
+    let err = |i: usize| rows[i][col(&h, "max_err_vec")].parse::<f64>().unwrap();
+    let cost = |i: usize| rows[i][col(&h, "cost_bits")].parse::<u64>().unwrap();
+    assert_eq!(&rows[4][col(&h, "fmt_rs_y")], "u15f14");
+    for k in [1, 2] {
+        assert!(err(k + 3) < err(k) / 4.0, "rsqrt error falls with bits");
+        assert!(
+            cost(k) > cost(0),
+            "the unit costs bits; exact has no hardware"
+        );
+    }
+    assert!(
+        cost(2) > cost(1),
+        "a bigger ROM and a second Newton step cost more"
+    );
 }
 
 #[test]

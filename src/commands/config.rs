@@ -50,7 +50,7 @@ pub fn run(a: ConfigArgs) -> anyhow::Result<()> {
     let text = format!(
         "# spanshade design point (load with --config FILE.toml).\n\
          # Formats: s<W>f<F> signed / u<W>f<F> unsigned, W bits, F fraction bits.\n\
-         # h: exact | cheb2 | cheb3 | \"poly:c0,c1,...\"; iter: fdiff | horner;\n\
+         # h: exact | cheb2 | cheb3 | \"poly:c0,c1,...\" | \"rsqrt:S,I\"; iter: fdiff | horner;\n\
          # rounding: trunc | nearest | even; overflow: wrap | sat.\n\
          # Setup latency of this design point: {} clocks.\n\n{}",
         dp.setup_latency(),

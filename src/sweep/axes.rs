@@ -80,7 +80,7 @@ where
 }
 
 /// Split at commas, but keep `poly:a,b,c` together (a poly's coefficients are comma-separated;
-/// in a list, separate several with `;`).
+/// in a list, separate several with `;`) and `rsqrt:S,I` (`--h exact,rsqrt:6,1,rsqrt:8,2`).
 fn split_list(text: &str) -> Vec<String> {
     if text.contains("poly:") {
         return text
@@ -89,10 +89,18 @@ fn split_list(text: &str) -> Vec<String> {
             .filter(|s| !s.is_empty())
             .collect();
     }
-    text.split(',')
-        .map(|s| s.trim().to_string())
-        .filter(|s| !s.is_empty())
-        .collect()
+    let mut items: Vec<String> = Vec::new();
+    for s in text.split(',').map(str::trim).filter(|s| !s.is_empty()) {
+        // `rsqrt:S,I` keeps its own comma: an integer after `rsqrt:S` is its I
+        let joins = items.last().is_some_and(|last| {
+            last.to_ascii_lowercase().starts_with("rsqrt:") && !last.contains(',')
+        }) && s.bytes().all(|b| b.is_ascii_digit());
+        match items.last_mut() {
+            Some(last) if joins => *last = format!("{last},{s}"),
+            _ => items.push(s.to_string()),
+        }
+    }
+    items
 }
 
 /// Which field of a register `--vary` changes.
@@ -286,6 +294,16 @@ mod tests {
                 .to_string();
             assert!(e.starts_with("--frac"), "{e}");
         }
+    }
+
+    #[test]
+    fn rsqrt_methods_keep_their_comma_in_a_list() {
+        assert_eq!(
+            split_list("exact, rsqrt:6,1,rsqrt:8,2,cheb3"),
+            ["exact", "rsqrt:6,1", "rsqrt:8,2", "cheb3"]
+        );
+        // a bare `rsqrt:6` followed by a name is left alone (the h parser names it)
+        assert_eq!(split_list("rsqrt:6,cheb2"), ["rsqrt:6", "cheb2"]);
     }
 
     #[test]
