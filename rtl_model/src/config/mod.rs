@@ -68,7 +68,7 @@ pub enum ConfigError {
         max_len: u32,
         needs: u32,
     },
-    #[error("h {0}: a polynomial needs 2 to 8 finite coefficients")]
+    #[error("h {0}: a polynomial needs 2 to 9 finite coefficients (degree 1 to 8)")]
     BadPoly(String),
     #[error("invalid design point TOML: {0}")]
     Toml(String),
@@ -108,8 +108,17 @@ impl DatapathConfig {
             return Err(ConfigError::MaxLen(self.max_len.into()));
         }
         // The same rule as the text parser's (`poly:c0,c1,..`), for configs built in code.
-        if let HMethod::Poly(c) = &self.h {
-            if !(2..=8).contains(&c.len()) || !c.iter().all(|v| v.is_finite()) {
+        let poly = match &self.h {
+            HMethod::Poly(c) => Some(c),
+            // a fitted h built in code: its float coefficients are the degree's
+            HMethod::Fitted(f) if f.coefficients.len() != f.spec.degree + 1 => {
+                return Err(ConfigError::BadPoly(format!("{} {:?}", f, f.coefficients)));
+            }
+            HMethod::Fitted(f) => Some(&f.coefficients),
+            _ => None,
+        };
+        if let Some(c) = poly {
+            if !h_method::POLY_LEN.contains(&c.len()) || !c.iter().all(|v| v.is_finite()) {
                 return Err(ConfigError::BadPoly(format!("{:?}", c)));
             }
         }
