@@ -157,3 +157,112 @@ fn a_missing_yosys_is_named() {
                 .and(predicate::str::contains("apt-get install -y yosys")),
         );
 }
+
+/// A tiny sweep under `--cost gates`.
+const SWEEP: &[&str] = &[
+    "sweep",
+    "--cost",
+    "gates",
+    "--h",
+    "cheb2",
+    "--frac",
+    "4..=5",
+    "--max-len",
+    "4",
+    "--spans",
+    "20",
+    "--target-lsb8",
+    "40",
+    "--format",
+    "csv",
+];
+
+#[test]
+fn sweep_cost_gates_ranks_by_synthesized_cells_and_compares_with_bits() {
+    if !require_tools(&["yosys"]) {
+        return;
+    }
+    let cache = tempfile::tempdir().unwrap();
+    let o = cmd()
+        .args(SWEEP)
+        .arg("--cache-dir")
+        .arg(cache.path())
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    let mut r = csv::Reader::from_reader(&o.stdout[..]);
+    let h = r.headers().unwrap().clone();
+    let col = |n: &str| {
+        h.iter()
+            .position(|c| c == n)
+            .unwrap_or_else(|| panic!("no {n}"))
+    };
+    let (b, g) = (col("cost_bits"), col("cost_gates"));
+    assert_eq!(g, b + 1, "cost_gates follows cost_bits");
+    let rows: Vec<(u64, u64)> = r
+        .records()
+        .map(|x| {
+            let x = x.unwrap();
+            (x[b].parse().unwrap(), x[g].parse().unwrap())
+        })
+        .collect();
+    assert_eq!(rows.len(), 2);
+    assert!(
+        rows.iter().all(|&(bits, gates)| bits > 0 && gates > bits),
+        "{rows:?}"
+    );
+    assert!(
+        rows[1].1 > rows[0].1,
+        "a fraction bit more is more gates: {rows:?}"
+    );
+    assert!(
+        err.contains("bits vs gates: Spearman rank correlation 1.0000 over 2 design points"),
+        "{err}"
+    );
+    assert!(
+        err.contains("gates, max err_vec"),
+        "the answer is in gates: {err}"
+    );
+    assert_eq!(std::fs::read_dir(cache.path()).unwrap().count(), 2);
+}
+
+#[test]
+fn sweep_cost_gates_refuses_exact_h_and_reports_a_failing_run() {
+    let cache = tempfile::tempdir().unwrap();
+    cmd()
+        .args([
+            "sweep",
+            "--cost",
+            "lut",
+            "--h",
+            "cheb2,exact",
+            "--frac",
+            "4",
+            "--max-len",
+            "4",
+            "--spans",
+            "5",
+        ])
+        .arg("--cache-dir")
+        .arg(cache.path())
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains(
+            "--cost lut: --h exact has no hardware",
+        ));
+    let bin = tempfile::tempdir().unwrap();
+    let path = fake_yosys(bin.path(), "echo 'ERROR: no luck'; exit 3");
+    cmd()
+        .env("PATH", path)
+        .args(SWEEP)
+        .arg("--cache-dir")
+        .arg(cache.path())
+        .assert()
+        .failure()
+        .stderr(
+            predicate::str::contains("ERROR: no luck")
+                .and(predicate::str::contains("design point h cheb2"))
+                .and(predicate::str::contains("panicked").not()),
+        );
+}

@@ -3,6 +3,7 @@
 //! cached on disk by a digest of what determines it.
 
 pub mod cache;
+pub mod compare;
 pub mod report;
 pub mod settings;
 

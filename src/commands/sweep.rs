@@ -1,5 +1,6 @@
 //! `spanshade sweep`: word-width exploration against slerp.
 
+use crate::cost::{CostArgs, CostModel, Coster};
 use crate::design::load_config;
 use crate::output::file::{check_writable, Incremental};
 use crate::output::stdout::{note, note_raw};
@@ -58,6 +59,8 @@ pub struct SweepArgs {
     pub overflow: Option<String>,
     #[command(flatten)]
     pub target: TargetArgs,
+    #[command(flatten)]
+    pub cost: CostArgs,
     /// Output: a table, CSV (one row per design point) or JSON (the same fields). max, mean and
     /// rms errors are exact; p999_err_vec comes from a log histogram: an upper bound on the
     /// exact nearest-rank p99.9, at most 0.79% (2^-7) above it.
@@ -181,10 +184,17 @@ impl SweepArgs {
             check_writable(p, "--plot")?;
         }
         let shard = self.shard.as_deref().map(ShardSpec::parse).transpose()?;
+        if shard.is_some() && self.cost.cost != CostModel::Bits {
+            bail!("--shard: only with --cost bits (a merged output has no synthesized costs)");
+        }
         if shard.is_some() && self.format == OutputFormat::Table {
             bail!("--shard: give --format csv or --format json (what `spanshade merge` reads)");
         }
         let mut points = axes.points(&base, &self.fmt)?;
+        let coster = Coster::new(&self.cost);
+        for p in &points {
+            coster.check(&p.cfg)?;
+        }
         let shard = shard.map(|spec| {
             let mut flags: Vec<String> = self.fmt.iter().map(|f| format!("--fmt {f}")).collect();
             let mut flag = |name: &str, v: &Option<String>| {
@@ -234,6 +244,33 @@ impl SweepArgs {
     }
 }
 
+/// Under `--cost gates|lut`: every design point synthesized (in parallel, or from the cache),
+/// by point index, before the sweep measures any.
+fn synthesize(
+    a: &SweepArgs,
+    plan: &SweepPlan,
+) -> anyhow::Result<Option<(CostModel, std::collections::HashMap<usize, u64>)>> {
+    use rayon::prelude::*;
+    if a.cost.cost == CostModel::Bits {
+        return Ok(None);
+    }
+    let coster = Coster::new(&a.cost);
+    if !a.quiet {
+        note(&format!(
+            "--cost {}: synthesizing {} design points with Yosys (cached in {})",
+            a.cost.cost.name(),
+            plan.points.len(),
+            a.cost.synth.cache_dir()?.display()
+        ));
+    }
+    let costs = plan
+        .points
+        .par_iter()
+        .map(|p| Ok((p.index, coster.cost(&p.cfg)?)))
+        .collect::<anyhow::Result<_>>()?;
+    Ok(Some((a.cost.cost, costs)))
+}
+
 /// The whole output in `format`, with the answer lines under a table.
 pub fn render_rows(
     format: OutputFormat,
@@ -279,6 +316,7 @@ fn execute(a: &SweepArgs, plan: &SweepPlan) -> anyhow::Result<()> {
             progress.set(done)
         }
     };
+    let synth = synthesize(a, plan)?;
     let mut results: Vec<PointResult> = Vec::with_capacity(plan.points.len());
     let mut partial = PartialOutput::new(a.output.as_deref(), a.format, plan)?;
     engine::run(
@@ -286,7 +324,12 @@ fn execute(a: &SweepArgs, plan: &SweepPlan) -> anyhow::Result<()> {
         workload.as_ref(),
         opts,
         &on_progress,
-        &mut |block| {
+        &mut |mut block| {
+            if let Some((model, costs)) = &synth {
+                for r in &mut block {
+                    r.synth = Some((*model, costs[&r.point.index]));
+                }
+            }
             results.extend(block);
             if span_count.is_none() {
                 progress.set(results.len() as u64);
@@ -306,7 +349,16 @@ fn execute(a: &SweepArgs, plan: &SweepPlan) -> anyhow::Result<()> {
             shard_bytes(a.format, h, &rows)?,
         ),
         None => {
-            let ans = answer(&rows, plan.target, &workload.describe());
+            let mut ans = answer(&rows, plan.target, &workload.describe());
+            if let Some((model, _)) = &synth {
+                let labels: Vec<String> = rows
+                    .iter()
+                    .map(|r| format!("{} ({})", r.config, r.label))
+                    .collect();
+                let bits: Vec<u64> = rows.iter().map(|r| r.cost_bits).collect();
+                let syn: Vec<u64> = rows.iter().map(|r| r.cost()).collect();
+                ans += &crate::area::compare::report(model.name(), &labels, &bits, &syn, 5);
+            }
             let bytes = render_rows(a.format, &rows, &ans)?;
             (ans, bytes)
         }

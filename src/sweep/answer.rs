@@ -27,17 +27,18 @@ pub fn answer(rows: &[SweepRow], target: Option<Target>, workload: &str) -> Stri
         .collect();
     s += &format!("Pareto front (cost vs max err_vec): {}\n", front.join(" "));
     if let Some(t) = target {
-        let pts: Vec<(u64, f64)> = rows.iter().map(|r| (r.cost_bits, r.max_err_vec)).collect();
+        let pts: Vec<(u64, f64)> = rows.iter().map(|r| (r.cost(), r.max_err_vec)).collect();
         let meets: Vec<bool> = rows.iter().map(|r| r.meets_target == Some(true)).collect();
         match cheapest(&pts, &meets) {
             Some(i) => {
                 let r = &rows[i];
                 s += &format!(
-                    "cheapest meeting the target ({}): {} ({}), {} bits, max err_vec {} = {} levels, max angle {} deg; N {}, W {}, D {}\n",
+                    "cheapest meeting the target ({}): {} ({}), {} {}, max err_vec {} = {} levels, max angle {} deg; N {}, W {}, D {}\n",
                     t.describe(),
                     r.config,
                     r.label,
-                    r.cost_bits,
+                    r.cost(),
+                    r.cost_unit(),
                     human_f64(r.max_err_vec),
                     human_f64(r.max_err_lsb8),
                     human_f64(r.max_err_ang_deg),

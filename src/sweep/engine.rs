@@ -151,6 +151,7 @@ pub fn run(
                     floor: floor.clone(),
                     bound_err_vec: bound_err_vec(&p.cfg, env, max_angle, max_len),
                     cost_bits: super::cost::cost_bits(&p.cfg),
+                    synth: None,
                     stats: acc.finish(),
                 }
             })

@@ -364,6 +364,7 @@ impl Merged {
                 rounding: text("rounding")?,
                 overflow: text("overflow")?,
                 cost_bits: int("cost_bits")?,
+                synth: None,
                 max_err_vec: num("max_err_vec")?,
                 mean_err_vec: num("mean_err_vec")?,
                 rms_err_vec: num("rms_err_vec")?,

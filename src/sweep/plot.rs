@@ -135,7 +135,7 @@ fn chart<DB: DrawingBackend>(
         _ => None,
     };
     let meets: Vec<bool> = rows.iter().map(|r| r.meets_target == Some(true)).collect();
-    let pts: Vec<(u64, f64)> = rows.iter().map(|r| (r.cost_bits, r.max_err_vec)).collect();
+    let pts: Vec<(u64, f64)> = rows.iter().map(|r| (r.cost(), r.max_err_vec)).collect();
     let chosen = cheapest(&pts, &meets);
     panel(
         &top,
@@ -190,8 +190,8 @@ fn panel<DB: DrawingBackend>(
         .collect();
     let lo = vals.iter().copied().fold(f64::INFINITY, f64::min).min(1.0) / 2.0;
     let hi = vals.iter().copied().fold(0.0f64, f64::max).max(lo * 4.0) * 2.0;
-    let cmin = rows.iter().map(|r| r.cost_bits).min().unwrap_or(0) as f64;
-    let cmax = rows.iter().map(|r| r.cost_bits).max().unwrap_or(1) as f64;
+    let cmin = rows.iter().map(|r| r.cost()).min().unwrap_or(0) as f64;
+    let cmax = rows.iter().map(|r| r.cost()).max().unwrap_or(1) as f64;
     let pad = ((cmax - cmin) * 0.05).max(10.0);
     let (x0, x1) = (cmin - pad, cmax + pad);
     let mut chart = ChartBuilder::on(area)
@@ -202,7 +202,10 @@ fn panel<DB: DrawingBackend>(
         .build_cartesian_2d(x0..x1, (lo..hi).log_scale())?;
     chart
         .configure_mesh()
-        .x_desc("cost bits (registers, adders, multiplier partial products, ROMs)")
+        .x_desc(match rows.first().and_then(|r| r.synth) {
+            Some((m, _)) => format!("cost: {} (Yosys synthesis)", m.name()),
+            None => "cost bits (registers, adders, multiplier partial products, ROMs)".into(),
+        })
         .y_desc(m.axis)
         .x_label_formatter(&|v| format!("{v:.0}"))
         .y_label_formatter(&|v| format!("{v:.0e}"))
@@ -279,7 +282,7 @@ fn panel<DB: DrawingBackend>(
     }
 
     // The points: every design point small and pale, the front large and joined.
-    let point = |r: &SweepRow| (r.cost_bits as f64, (m.value)(r).0);
+    let point = |r: &SweepRow| (r.cost() as f64, (m.value)(r).0);
     let shown = |r: &&SweepRow| (m.value)(r).0 > 0.0 && (m.value)(r).0.is_finite();
     for k in &methods {
         let c = colour(k);
@@ -316,7 +319,7 @@ fn panel<DB: DrawingBackend>(
             .legend(|(x, y)| Circle::new((x + 10, y), 7, BLACK.stroke_width(2)));
         let at = on_area(chart.backend_coord(&point(r)));
         area.draw(&Text::new(
-            format!("{} ({} bits)", r.config, r.cost_bits),
+            format!("{} ({} {})", r.config, r.cost(), r.cost_unit()),
             (at.0 + 13, at.1 - 22),
             label_font.clone().color(&BLACK),
         ))?;

@@ -2,6 +2,7 @@
 
 use super::axes::Point;
 use super::evaluate::Stats;
+use crate::cost::CostModel;
 use crate::output::flags::{yes_no, yes_no_blank};
 use rtl_model::config::registers::in_csv_order;
 use rtl_model::config::{Formats, NREG};
@@ -16,6 +17,8 @@ pub struct PointResult {
     pub floor: Stats,
     pub bound_err_vec: f64,
     pub cost_bits: u64,
+    /// With `--cost gates|lut`: that model and the synthesized cost.
+    pub synth: Option<(CostModel, u64)>,
 }
 
 /// One design point's row. Its `fmt_` columns come from the register table, in its CSV order
@@ -31,6 +34,9 @@ pub struct SweepRow {
     pub rounding: String,
     pub overflow: String,
     pub cost_bits: u64,
+    /// With `--cost gates|lut`: that model and the synthesized cost (column `cost_gates` or
+    /// `cost_lut`, after `cost_bits`; absent under `--cost bits`).
+    pub synth: Option<(CostModel, u64)>,
     pub max_err_vec: f64,
     pub mean_err_vec: f64,
     pub rms_err_vec: f64,
@@ -70,6 +76,11 @@ impl Serialize for SweepRow {
         st.serialize_field("rounding", &self.rounding)?;
         st.serialize_field("overflow", &self.overflow)?;
         st.serialize_field("cost_bits", &self.cost_bits)?;
+        match self.synth {
+            Some((CostModel::Gates, c)) => st.serialize_field("cost_gates", &c)?,
+            Some((CostModel::Lut, c)) => st.serialize_field("cost_lut", &c)?,
+            _ => {}
+        }
         st.serialize_field("max_err_vec", &self.max_err_vec)?;
         st.serialize_field("mean_err_vec", &self.mean_err_vec)?;
         st.serialize_field("rms_err_vec", &self.rms_err_vec)?;
@@ -88,6 +99,17 @@ impl Serialize for SweepRow {
         st.serialize_field("pareto", yes_no(self.pareto))?;
         st.serialize_field("meets_target", yes_no_blank(self.meets_target))?;
         st.end()
+    }
+}
+
+impl SweepRow {
+    /// The cost the sweep ranks by: the synthesized one under `--cost gates|lut`, else bits.
+    pub fn cost(&self) -> u64 {
+        self.synth.map_or(self.cost_bits, |s| s.1)
+    }
+    /// The unit of [`SweepRow::cost`].
+    pub fn cost_unit(&self) -> &'static str {
+        self.synth.map_or("bits", |s| s.0.name())
     }
 }
 
@@ -117,7 +139,7 @@ impl Target {
 pub fn rows(results: &[PointResult], target: Option<Target>) -> Vec<SweepRow> {
     let pts: Vec<(u64, f64)> = results
         .iter()
-        .map(|r| (r.cost_bits, r.stats.max_err_vec))
+        .map(|r| (r.synth.map_or(r.cost_bits, |s| s.1), r.stats.max_err_vec))
         .collect();
     let front = super::pareto::pareto_front(&pts);
     results
@@ -134,6 +156,7 @@ pub fn rows(results: &[PointResult], target: Option<Target>) -> Vec<SweepRow> {
                 rounding: c.rounding.to_string(),
                 overflow: c.overflow.to_string(),
                 cost_bits: r.cost_bits,
+                synth: r.synth,
                 max_err_vec: r.stats.max_err_vec,
                 mean_err_vec: r.stats.mean_err_vec,
                 rms_err_vec: r.stats.rms_err_vec,
