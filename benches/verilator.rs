@@ -136,12 +136,13 @@ fn main() -> anyhow::Result<()> {
         t.elapsed().as_secs_f64()
     });
     assert_eq!(
-        v_cycles, cycles,
-        "Verilator and the cycle driver run the same clocks"
-    );
-    assert_eq!(
         v_sum, b_sum,
         "Verilator and the batch driver emit the same pixels"
+    );
+    // The harness stops at the first idle clock; the cycle driver also counts that one.
+    assert!(
+        v_cycles.abs_diff(cycles) <= 1,
+        "Verilator ran {v_cycles} clocks, the cycle driver {cycles}"
     );
 
     let row = |name: &str, secs: f64| {
@@ -153,7 +154,7 @@ fn main() -> anyhow::Result<()> {
         )
     };
     let mut out = format!(
-        "verilator speed anchor: default design point (cheb2, --frac 14), {} spans, {pixels} pixels, {cycles} clocks; best of {REPS}; Verilator build {build_s:.1} s\n\
+        "verilator speed anchor: default design point (cheb2, --frac 14), {} spans, {pixels} pixels, {cycles} clocks (Verilator {v_cycles}); best of {REPS}; Verilator build {build_s:.1} s\n\
          {:<14} {:>12} {:>12} {:>10}\n",
         inputs.len(),
         "simulator",

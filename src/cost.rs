@@ -61,7 +61,21 @@ pub struct Coster {
     memo: Mutex<HashMap<String, u64>>,
 }
 
+impl std::fmt::Debug for Coster {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "Coster({})", self.model.name())
+    }
+}
+
 impl Coster {
+    /// A coster of `model` with these synthesis settings.
+    pub fn of(model: CostModel, synth: &SynthArgs) -> Coster {
+        Coster::new(&CostArgs {
+            cost: model,
+            synth: synth.clone(),
+        })
+    }
+
     pub fn new(a: &CostArgs) -> Coster {
         Coster {
             model: a.cost,

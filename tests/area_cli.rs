@@ -266,3 +266,52 @@ fn sweep_cost_gates_refuses_exact_h_and_reports_a_failing_run() {
                 .and(predicate::str::contains("panicked").not()),
         );
 }
+
+#[test]
+fn optimize_cost_gates_refuses_exact_h_and_reports_a_failing_run() {
+    let cache = tempfile::tempdir().unwrap();
+    cmd()
+        .args([
+            "optimize",
+            "--cost",
+            "gates",
+            "--h",
+            "exact",
+            "--max-len",
+            "8",
+            "--spans",
+            "20",
+        ])
+        .arg("--cache-dir")
+        .arg(cache.path())
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains(
+            "--cost gates: --h exact has no hardware",
+        ));
+    let bin = tempfile::tempdir().unwrap();
+    let path = fake_yosys(bin.path(), "echo 'ERROR: optimize broke it'; exit 1");
+    cmd()
+        .env("PATH", path)
+        .args([
+            "optimize",
+            "--cost",
+            "lut",
+            "--h",
+            "cheb2",
+            "--max-len",
+            "8",
+            "--spans",
+            "20",
+            "--quiet",
+        ])
+        .arg("--cache-dir")
+        .arg(cache.path())
+        .assert()
+        .failure()
+        .stderr(
+            predicate::str::contains("ERROR: optimize broke it")
+                .and(predicate::str::contains("design point h cheb2"))
+                .and(predicate::str::contains("panicked").not()),
+        );
+}

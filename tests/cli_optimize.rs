@@ -41,6 +41,7 @@ fn small(free: [RegId; 3], target: f64) -> (Request, Prepared) {
         free: Some(free.to_vec()),
         target: Target::Lsb8(target),
         cost: CostModel::Bits,
+        synth: Default::default(),
     };
     (req, w)
 }

@@ -61,6 +61,7 @@ fn the_sweep_has_one_fmt_column_per_register() {
         rounding: "nearest".into(),
         overflow: "sat".into(),
         cost_bits: 1,
+        synth: None,
         max_err_vec: 0.5,
         mean_err_vec: 0.25,
         rms_err_vec: 0.25,

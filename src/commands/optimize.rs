@@ -1,7 +1,7 @@
 //! `spanshade optimize`: the cheapest per-register word widths that meet an error target.
 
+use crate::cost::{CostArgs, Coster};
 use crate::design::DesignArgs;
-use crate::optimize::cost::CostModel;
 use crate::optimize::report::{RegisterRow, Summary};
 use crate::optimize::{optimize, Outcome, Request, H_CANDIDATES};
 use crate::output::file::{check_writable, write_file};
@@ -31,9 +31,8 @@ pub struct OptimizeArgs {
     pub workload: WorkloadArgs,
     #[command(flatten)]
     pub target: TargetArgs,
-    /// What to minimize.
-    #[arg(long, value_enum, default_value_t)]
-    pub cost: CostModel,
+    #[command(flatten)]
+    pub cost: CostArgs,
     /// Registers to size, a comma list [default: every register the design pays for, but those
     /// fixed with --fmt]; the others keep the base design's format.
     #[arg(long, value_name = "REG,..")]
@@ -117,12 +116,25 @@ fn plan(a: &OptimizeArgs) -> anyhow::Result<(Request, WorkloadArgs, WorkloadArgs
     if let Some(p) = &a.output {
         check_writable(p, "--output")?;
     }
+    // A synthesized cost needs hardware: `exact` h has none, so it is no candidate then (and
+    // a base that fixes it is refused by name).
+    let coster = Coster::new(&a.cost);
+    let h_candidates = if h_fixed {
+        coster.check(&base)?;
+        vec![base.h.clone()]
+    } else {
+        H_CANDIDATES
+            .iter()
+            .filter(|h| {
+                let mut b = base.clone();
+                b.h = (*h).clone();
+                coster.check(&b).is_ok()
+            })
+            .cloned()
+            .collect()
+    };
     let req = Request {
-        h_candidates: if h_fixed {
-            vec![base.h.clone()]
-        } else {
-            H_CANDIDATES.to_vec()
-        },
+        h_candidates,
         base,
         guard_w: a.design.guard_w,
         guard_d: a.design.guard_d,
@@ -130,7 +142,8 @@ fn plan(a: &OptimizeArgs) -> anyhow::Result<(Request, WorkloadArgs, WorkloadArgs
         keep_base: a.design.config.is_some() || a.design.frac.is_some(),
         free: a.free.as_deref().map(parse_regs).transpose()?,
         target,
-        cost: a.cost,
+        cost: a.cost.cost,
+        synth: a.cost.synth.clone(),
     };
     Ok((req, a.workload.clone(), validation))
 }

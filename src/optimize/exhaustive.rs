@@ -17,7 +17,7 @@ pub fn cheapest(ev: &Evaluator<'_>, lo: &Fracs, hi: &Fracs) -> anyhow::Result<Op
     let mut f = *lo;
     'all: loop {
         if let Some(cfg) = ev.space.design(&f) {
-            by_cost.entry(ev.space.cost_of(&cfg)).or_default().push(f);
+            by_cost.entry(ev.space.cost_of(&cfg)?).or_default().push(f);
         }
         // The next point, odometer style over the free registers.
         for &r in free {

@@ -25,18 +25,20 @@ pub mod space;
 pub mod uniform;
 pub mod validate;
 
+use crate::area::SynthArgs;
 use crate::output::human_f64;
 use crate::sweep::bound::{bound_err_vec, FloatEnvelope};
 use crate::sweep::evaluate::Prepared;
 use crate::sweep::row::Target;
 use anyhow::bail;
-use cost::CostModel;
+use cost::{CostModel, Coster};
 use goal::{limit, meets, metric, unit};
 use rayon::prelude::*;
 use report::{RegisterRow, Summary};
 use rtl_model::config::{DatapathConfig, HMethod, RegId};
 use search::{descend, Evaluator};
 use space::{fracs_of, sized_registers, Fracs, Space};
+use std::sync::Arc;
 
 /// The h methods tried when the base design does not fix one.
 pub const H_CANDIDATES: [HMethod; 3] = [HMethod::Exact, HMethod::Cheb2, HMethod::Cheb3];
@@ -60,6 +62,8 @@ pub struct Request {
     pub free: Option<Vec<RegId>>,
     pub target: Target,
     pub cost: CostModel,
+    /// Yosys settings for `--cost gates|lut`.
+    pub synth: SynthArgs,
 }
 
 /// Where the search is, for a progress bar.
@@ -104,13 +108,14 @@ impl Setup {
 /// Scan the uniform designs, choose the h method, build the space and check the start design.
 pub fn setup(req: &Request, search_w: &Prepared) -> anyhow::Result<Setup> {
     let t = req.target;
+    let coster = Arc::new(Coster::of(req.cost, &req.synth));
     let scans: Vec<(DatapathConfig, uniform::UniformScan)> = req
         .h_candidates
         .iter()
         .map(|h| {
             let mut b = req.base.clone();
             b.h = h.clone();
-            let s = uniform::scan(&b, req.guard_w, req.guard_d, t, req.cost, search_w)?;
+            let s = uniform::scan(&b, req.guard_w, req.guard_d, t, &coster, search_w)?;
             Ok((b, s))
         })
         .collect::<anyhow::Result<_>>()?;
@@ -167,7 +172,7 @@ pub fn setup(req: &Request, search_w: &Prepared) -> anyhow::Result<Setup> {
         }
     }
     let env = FloatEnvelope::new(&base.h, search_w.max_angle_deg);
-    let sized = sized_registers(&start_cfg, &env, search_w.max_angle_deg, req.cost);
+    let sized = sized_registers(&start_cfg, &env, search_w.max_angle_deg, &coster)?;
     let free: Vec<RegId> = match &req.free {
         None => sized
             .iter()
@@ -207,7 +212,7 @@ pub fn setup(req: &Request, search_w: &Prepared) -> anyhow::Result<Setup> {
         free,
         env,
         max_angle_deg: search_w.max_angle_deg,
-        cost: req.cost,
+        coster: coster.clone(),
     };
     let ceiling = fracs_of(&start_cfg);
     let ev = Evaluator::new(&space, t, search_w);
@@ -283,7 +288,7 @@ pub fn optimize(
     let best = &checked.search;
 
     // Per register: restore it alone to its uniform format.
-    let sized_now = sized_registers(&best.cfg, &space.env, space.max_angle_deg, req.cost);
+    let sized_now = sized_registers(&best.cfg, &space.env, space.max_angle_deg, &space.coster)?;
     let floor_m = metric(t, &scan.floor);
     let err = metric(t, &best.stats);
     let registers: Vec<RegisterRow> = sized_now

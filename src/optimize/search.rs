@@ -62,7 +62,7 @@ impl<'a> Evaluator<'a> {
                 self.evaluated.fetch_add(1, Ordering::Relaxed);
                 Some(Point {
                     fracs: *fracs,
-                    cost: self.space.cost_of(&cfg),
+                    cost: self.space.cost_of(&cfg)?,
                     cfg,
                     stats,
                 })
@@ -165,10 +165,10 @@ pub fn descend(
                     continue;
                 }
                 let f = moved(&moved(&cur.fracs, i, 1), j, -1);
-                let cheaper = ev
-                    .space
-                    .design(&f)
-                    .is_some_and(|c| ev.space.cost_of(&c) < cur.cost);
+                let cheaper = match ev.space.design(&f) {
+                    Some(c) => ev.space.cost_of(&c)? < cur.cost,
+                    None => false,
+                };
                 if cheaper {
                     pairs.push((i, j, f));
                 }

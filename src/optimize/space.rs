@@ -10,10 +10,11 @@
 //! worst-case error, which depends on the fraction bits, so they are recomputed for every
 //! point. The optimizer never moves integer bits on its own.
 
-use super::cost::{cost, CostModel};
+use super::cost::Coster;
 use crate::sweep::bound::{value_ranges, FloatEnvelope, Range};
 use rtl_model::config::{DatapathConfig, RegId, NREG, REGISTERS};
 use rtl_model::fixed_point::Format;
+use std::sync::Arc;
 
 /// Fraction bits per register, indexed by [`RegId::index`] (only the free ones are read).
 pub type Fracs = [i32; NREG];
@@ -30,7 +31,7 @@ pub struct Space {
     pub free: Vec<RegId>,
     pub env: FloatEnvelope,
     pub max_angle_deg: f64,
-    pub cost: CostModel,
+    pub coster: Arc<Coster>,
 }
 
 /// Every register's fraction bits in `cfg`.
@@ -72,8 +73,8 @@ impl Space {
         Some(cfg)
     }
 
-    pub fn cost_of(&self, cfg: &DatapathConfig) -> u64 {
-        cost(self.cost, cfg)
+    pub fn cost_of(&self, cfg: &DatapathConfig) -> anyhow::Result<u64> {
+        self.coster.cost(cfg)
     }
 }
 
@@ -84,32 +85,35 @@ pub fn sized_registers(
     cfg: &DatapathConfig,
     env: &FloatEnvelope,
     max_angle_deg: f64,
-    model: CostModel,
-) -> Vec<RegId> {
+    coster: &Coster,
+) -> anyhow::Result<Vec<RegId>> {
     let ranges = value_ranges(cfg, env, max_angle_deg, cfg.max_len);
-    let base = cost(model, cfg);
-    REGISTERS
+    let base = coster.cost(cfg)?;
+    let mut out = Vec::new();
+    for r in REGISTERS
         .iter()
         .filter(|reg| reg.uses.by(&cfg.h, cfg.iter))
         .map(|reg| reg.id)
-        .filter(|&r| {
-            if ranges.get(r).is_none() {
-                return false;
-            }
-            let f = cfg.formats.get(r);
-            let w = if f.width() < 64 {
-                f.width() + 1
-            } else {
-                f.width() - 1
-            };
-            let mut c = cfg.clone();
-            match f.with_width(w) {
-                Ok(g) => c.formats.set(r, g),
-                Err(_) => return false,
-            }
-            cost(model, &c) != base
-        })
-        .collect()
+    {
+        if ranges.get(r).is_none() {
+            continue;
+        }
+        let f = cfg.formats.get(r);
+        let w = if f.width() < 64 {
+            f.width() + 1
+        } else {
+            f.width() - 1
+        };
+        let mut c = cfg.clone();
+        match f.with_width(w) {
+            Ok(g) => c.formats.set(r, g),
+            Err(_) => continue,
+        }
+        if coster.cost(&c)? != base {
+            out.push(r);
+        }
+    }
+    Ok(out)
 }
 
 #[cfg(test)]

@@ -2,7 +2,7 @@
 //! meets the target — the sweep's answer, the reference the savings are counted against — and
 //! the design on the error floor, where the search starts.
 
-use super::cost::{cost, CostModel};
+use super::cost::Coster;
 use super::goal::{limit, meets, metric};
 use super::measure::{measure, measure_floor};
 use crate::sweep::evaluate::Prepared;
@@ -53,7 +53,7 @@ pub fn scan(
     guard_w: Option<u32>,
     guard_d: Option<u32>,
     target: Target,
-    model: CostModel,
+    coster: &Coster,
     w: &Prepared,
 ) -> anyhow::Result<UniformScan> {
     let floor = measure_floor(&base.h, base.iter, w);
@@ -71,7 +71,7 @@ pub fn scan(
             let stats = measure(&cfg, w)?;
             Ok(UniformPoint {
                 frac,
-                cost: cost(model, &cfg),
+                cost: coster.cost(&cfg)?,
                 cfg,
                 stats,
             })
