@@ -11,6 +11,7 @@
 //!   written. One implementation, two drivers: the clocked [`datapath::Simulator`] (a pure
 //!   next-state function, committed on each edge, with observers) and the batch driver
 //!   [`Datapath::run_span`] for sweeps.
+//! * [`units`]: shared hardware units (the reciprocal square root: seed ROM + Newton–Raphson).
 //!
 //! ```
 //! use rtl_model::{Datapath, DatapathConfig};
@@ -29,6 +30,16 @@ pub mod back;
 pub mod config;
 pub mod datapath;
 pub mod fixed_point;
+pub mod units;
 
 pub use config::DatapathConfig;
 pub use datapath::Datapath;
+
+/// A strum variant list (`VARIANTS`) as an array of `COUNT` (the enums' `ALL` have always been
+/// arrays).
+pub(crate) const fn variants<T: Copy, const N: usize>(all: &[T]) -> [T; N] {
+    match all.first_chunk() {
+        Some(a) => *a,
+        None => panic!("COUNT is the number of VARIANTS"),
+    }
+}

@@ -8,15 +8,17 @@
 //! * **arithmetic bits** of every operator in [`intermediates`], per span (the setup stage) and
 //!   per pixel (the iteration stage) alike: an adder counts its wider aligned operand's width,
 //!   a w1×w2 multiplier its w1·w2 partial-product bits (an array multiplier is about that many
-//!   full adders);
-//! * **ROM bits** of every table in [`roms`] (the dt reciprocal ROM, the h coefficients).
+//!   full adders), a barrel shifter its rows × width 2:1 muxes (the rsqrt unit's normaliser
+//!   and output shift);
+//! * **ROM bits** of every table in [`roms`] (the dt reciprocal ROM, the h coefficients, the
+//!   rsqrt unit's seed ROM).
 //!
 //! Rounding increments and saturation muxes are not counted (a few bits per register). The
 //! `exact` h method has no hardware (no ROM, no h steps): its bits are the rest of the unit's.
 //! A real synthesis is `--cost gates|lut` (`crate::area`).
 
 use rtl_model::config::registers::{rtl_bank, Bank};
-use rtl_model::config::{intermediates, roms, DatapathConfig, Op, NREG};
+use rtl_model::config::{intermediates, roms, DatapathConfig, Op, REGISTERS};
 use rtl_model::Datapath;
 
 /// The bits of a design point, by kind.
@@ -52,12 +54,18 @@ pub fn bits(cfg: &DatapathConfig) -> Bits {
     }
     let latency = Datapath::new(cfg.clone()).map_or(0, |d| d.setup_latency());
     let len = bits_for(cfg.max_len);
-    // s_len, it_len, it_i, step, s_ovf, it_ovf, shadow_full, it_busy
-    b.registers += 2 * len + cfg.counter_bits() as u64 + bits_for(latency) + 2 * NREG as u64 + 2;
+    // s_len, it_len, it_i, step, s_ovf, it_ovf, shadow_full, it_busy; no overflow flag counts
+    // for a register of a unit the design has not (it is constant 0: no hardware)
+    let flags = REGISTERS
+        .iter()
+        .filter(|r| !r.uses.absent_unit(&cfg.h, cfg.iter))
+        .count() as u64;
+    b.registers += 2 * len + cfg.counter_bits() as u64 + bits_for(latency) + 2 * flags + 2;
     for i in intermediates(cfg) {
         let one = match i.op {
             Op::Mul { a, b } => a as u64 * b as u64,
             Op::Add { width } => width as u64,
+            Op::Shift { width, stages } => width as u64 * stages as u64,
         };
         if i.per_pixel() {
             b.pixel_arith += one * i.copies as u64;
@@ -122,7 +130,17 @@ mod tests {
                     };
                 }
             }
-            assert_eq!(bits(&cfg).registers, rtl, "{h} {iter} frac {frac}");
+            // the RTL's two overflow-flag words have a bit for every register of the table;
+            // those of a unit the design has not are constant 0, not counted
+            let absent = rtl_model::config::REGISTERS
+                .iter()
+                .filter(|r| r.uses.absent_unit(&cfg.h, cfg.iter))
+                .count() as u64;
+            assert_eq!(
+                bits(&cfg).registers,
+                rtl - 2 * absent,
+                "{h} {iter} frac {frac}"
+            );
         }
     }
 

@@ -232,6 +232,8 @@ impl HPlan {
     fn of(dp: &Datapath, r: Bound) -> Option<HPlan> {
         match &dp.config().h {
             HMethod::Exact => Some(HPlan::Exact),
+            // the rsqrt unit (units/rsqrt.rs) runs on the general steps
+            HMethod::Rsqrt { .. } => None,
             HMethod::Cheb2 | HMethod::Cheb3 | HMethod::Poly(_) => {
                 let (coef, _) = dp.coefficients();
                 let c = Bound::reg(dp.format(RegId::Coef), r.limit)?;
@@ -253,6 +255,8 @@ impl HPlan {
 pub(super) fn knows_h(h: &HMethod) -> bool {
     match h {
         HMethod::Exact | HMethod::Cheb2 | HMethod::Cheb3 | HMethod::Poly(_) => true,
+        // the rsqrt unit's steps are the general path's (units/rsqrt.rs)
+        HMethod::Rsqrt { .. } => false,
     }
 }
 
@@ -392,6 +396,8 @@ impl NarrowSetup {
             q: w(x.q),
             w0: w(x.w0),
             d: w(x.d),
+            // no rsqrt unit on this path (HPlan::of)
+            rs: Default::default(),
             ovf,
         }
     }
