@@ -9,6 +9,7 @@ pub mod commands;
 pub mod cost;
 pub mod design;
 pub mod error;
+pub mod fit_h;
 pub mod golden;
 pub mod mesh;
 pub mod metrics;

@@ -21,7 +21,9 @@
 //!    `len = 1` is 0.
 //! 2. **h**, one clock per Horner step. For a polynomial `c0 + c1·r + … + cn·rⁿ` the coefficients
 //!    are ROM constants, rounded to nearest-even into `coef` when the design is built (an
-//!    overflow there counts against `coef` in every span, at the first h cycle). Step 1:
+//!    overflow there counts against `coef` in every span, at the first h cycle; a fitted
+//!    `minimaxN@DEG` h takes the words [`crate::fit::lattice`] searched for this design
+//!    point instead, rounding only where the search cannot run). Step 1:
 //!    `h = q_h(cn·r + c(n-1))`; step j: `h = q_h(h·r + c(n-j))`; n steps in all (cheb2: 2,
 //!    cheb3: 3). For `exact` h, one step: `h = q_h(1/sqrt(2(1 + r)))` where the ideal value is
 //!    evaluated in IEEE-754 double precision from r's exact value (two correctly rounded
@@ -127,7 +129,7 @@ pub use overflow::SpanOverflow;
 pub use regs::{IterRegs, Regs, SetupRegs};
 pub use span::{SpanError, SpanInput, Vec3Raw};
 
-use crate::config::{ConfigError, DatapathConfig, RegId, NREG};
+use crate::config::{ConfigError, DatapathConfig, HMethod, RegId, NREG};
 use crate::fixed_point::{quantize_raw, Exact, Format, Fx, OverflowMode, Rounding};
 use crate::units::RsqrtUnit;
 
@@ -187,11 +189,21 @@ impl Datapath {
         let fmt = *cfg.formats.all();
         let mut coef = Vec::new();
         let mut coef_overflows = 0;
-        for &c in cfg.h.coefficients().unwrap_or(&[]) {
-            let (x, o) = Fx::from_f64(c, cfg.formats[RegId::Coef], cfg.overflow)
-                .expect("coefficients are finite (checked when parsed)");
-            coef.push(x.raw());
-            coef_overflows += o as u32;
+        // A fitted h gets the lattice search's words for this point's formats; where the
+        // search cannot run, its float coefficients are rounded like any polynomial's.
+        let fitted = match &cfg.h {
+            HMethod::Fitted(f) => crate::fit::lattice::coefficient_words(f, &cfg).ok(),
+            _ => None,
+        };
+        if let Some(words) = fitted {
+            coef = words.to_vec();
+        } else {
+            for &c in cfg.h.coefficients().unwrap_or(&[]) {
+                let (x, o) = Fx::from_f64(c, cfg.formats[RegId::Coef], cfg.overflow)
+                    .expect("coefficients are finite (checked when parsed)");
+                coef.push(x.raw());
+                coef_overflows += o as u32;
+            }
         }
         let rsqrt = cfg
             .h
