@@ -3,7 +3,7 @@
 //! proptests: model == reference, and cycle driver == batch driver, bit for bit.
 
 use proptest::prelude::*;
-use rtl_model::config::{DatapathConfig, HMethod, IterMethod, RegId};
+use rtl_model::config::{DatapathConfig, HMethod, IterMethod, Method, RegId, NREG};
 use rtl_model::datapath::{Simulator, SpanInput};
 use rtl_model::fixed_point::{Format, Fx, OverflowMode, Rounding};
 use rtl_model::Datapath;
@@ -274,6 +274,64 @@ fn case() -> impl Strategy<Value = (DatapathConfig, Vec<RawSpan>)> {
     )
 }
 
+/// nlerp and recurrence design points: `design_point`'s, the method's own registers
+/// narrowed or widened at random too.
+fn method_case() -> impl Strategy<Value = (DatapathConfig, Vec<RawSpan>)> {
+    (
+        case(),
+        prop::sample::select(vec![Method::Nlerp, Method::Recurrence]),
+        prop::collection::vec((-3i32..=2, -2i32..=2), NREG - 14),
+    )
+        .prop_map(|((mut cfg, raw), method, tweaks)| {
+            cfg.method = method;
+            for (reg, (dw, df)) in RegId::ALL[14..].iter().zip(tweaks) {
+                let f = cfg.formats.get(*reg);
+                let w = (f.width() as i32 + dw).clamp(2, 48) as u32;
+                let fr = (f.frac() + df).max(1);
+                cfg.formats
+                    .set(*reg, Format::new(f.is_signed(), w, fr).unwrap());
+            }
+            (cfg, raw)
+        })
+        .prop_filter("buildable", |(c, _)| c.validate().is_ok())
+}
+
+fn cycle_equals_batch(cfg: DatapathConfig, raw: &[RawSpan]) -> Result<(), TestCaseError> {
+    let dp = Datapath::new(cfg).unwrap();
+    let spans = spans(&dp, raw);
+    let mut batch = Vec::new();
+    let mut batch_ovf = Vec::new();
+    for s in &spans {
+        batch_ovf.push(dp.run_span(s, &mut batch));
+    }
+    let mut cycle_px = Vec::new();
+    let mut cycle_ovf = Vec::new();
+    let mut sim = Simulator::new(&dp);
+    let mut obs = |v: &rtl_model::datapath::CycleView<'_>| {
+        if v.regs.out_valid {
+            cycle_px.push(v.regs.iter.n);
+        }
+        if let Some((_, o)) = v.outputs.done {
+            cycle_ovf.push(o);
+        }
+    };
+    let sum = sim.run_stream(spans.iter().copied(), 1_000_000, &mut obs);
+    prop_assert!(!sum.truncated);
+    prop_assert_eq!(cycle_px, batch);
+    prop_assert_eq!(cycle_ovf, batch_ovf);
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    /// The methods' two drivers agree bit for bit, overflow accounting included.
+    #[test]
+    fn cycle_driver_matches_batch_driver_for_nlerp_and_recurrence((cfg, raw) in method_case()) {
+        cycle_equals_batch(cfg, &raw)?;
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(2000))]
 
@@ -295,28 +353,7 @@ proptest! {
 
     #[test]
     fn cycle_driver_matches_batch_driver((cfg, raw) in case()) {
-        let dp = Datapath::new(cfg).unwrap();
-        let spans = spans(&dp, &raw);
-        let mut batch = Vec::new();
-        let mut batch_ovf = Vec::new();
-        for s in &spans {
-            batch_ovf.push(dp.run_span(s, &mut batch));
-        }
-        let mut cycle_px = Vec::new();
-        let mut cycle_ovf = Vec::new();
-        let mut sim = Simulator::new(&dp);
-        let mut obs = |v: &rtl_model::datapath::CycleView<'_>| {
-            if v.regs.out_valid {
-                cycle_px.push(v.regs.iter.n);
-            }
-            if let Some((_, o)) = v.outputs.done {
-                cycle_ovf.push(o);
-            }
-        };
-        let sum = sim.run_stream(spans.iter().copied(), 1_000_000, &mut obs);
-        prop_assert!(!sum.truncated);
-        prop_assert_eq!(cycle_px, batch);
-        prop_assert_eq!(cycle_ovf, batch_ovf);
+        cycle_equals_batch(cfg, &raw)?;
     }
 }
 

@@ -2,7 +2,7 @@
 //! datapath that runs it.
 
 use rtl_model::config::registers::{Bank, Golden, Uses};
-use rtl_model::config::{DatapathConfig, HMethod, IterMethod, RegId, REGISTERS};
+use rtl_model::config::{DatapathConfig, HMethod, IterMethod, Method, RegId, REGISTERS};
 use rtl_model::datapath::{Regs, SpanInput, Vec3Raw};
 use rtl_model::fixed_point::OverflowMode;
 use rtl_model::Datapath;
@@ -69,15 +69,18 @@ fn outputs(cfg: &DatapathConfig) -> Vec<(Vec<Vec3Raw>, u64)> {
 #[test]
 fn a_register_matters_exactly_where_its_row_says_it_is_used() {
     let methods = [
-        (HMethod::Exact, IterMethod::Fdiff),
-        (HMethod::Cheb2, IterMethod::Fdiff),
-        (HMethod::Exact, IterMethod::Horner),
-        (HMethod::Cheb3, IterMethod::Horner),
+        (HMethod::Exact, IterMethod::Fdiff, Method::Quadratic),
+        (HMethod::Cheb2, IterMethod::Fdiff, Method::Quadratic),
+        (HMethod::Exact, IterMethod::Horner, Method::Quadratic),
+        (HMethod::Cheb3, IterMethod::Horner, Method::Quadratic),
+        (HMethod::Cheb2, IterMethod::Fdiff, Method::Nlerp),
+        (HMethod::Cheb3, IterMethod::Horner, Method::Recurrence),
     ];
-    for (h, iter) in methods {
+    for (h, iter, method) in methods {
         let base = DatapathConfig {
             h: h.clone(),
             iter,
+            method,
             overflow: OverflowMode::Wrap,
             ..DatapathConfig::default()
         };
@@ -91,20 +94,30 @@ fn a_register_matters_exactly_where_its_row_says_it_is_used() {
                 continue;
             }
             let got = outputs(&cfg);
-            if r.uses.by(&h, iter) {
-                assert_ne!(got, want, "{} is used by {h} {iter}", r.name);
+            if r.uses.by(&cfg) {
+                assert_ne!(got, want, "{} is used by {method} {h} {iter}", r.name);
             } else {
                 let pixels =
                     |o: &[(Vec<Vec3Raw>, u64)]| o.iter().map(|x| x.0.clone()).collect::<Vec<_>>();
                 assert_eq!(
                     pixels(&got),
                     pixels(&want),
-                    "{} is not used by {h} {iter}",
+                    "{} is not used by {method} {h} {iter}",
                     r.name
                 );
             }
         }
     }
-    assert!(Uses::Iter(IterMethod::Horner).by(&HMethod::Exact, IterMethod::Horner));
+    let horner = DatapathConfig {
+        h: HMethod::Exact,
+        iter: IterMethod::Horner,
+        ..DatapathConfig::default()
+    };
+    assert!(Uses::Iter(IterMethod::Horner).by(&horner));
+    let nlerp_horner = DatapathConfig {
+        method: Method::Nlerp,
+        ..horner
+    };
+    assert!(!Uses::Iter(IterMethod::Horner).by(&nlerp_horner));
     assert_eq!(RegId::Coef.reg().uses, Uses::PolynomialH);
 }

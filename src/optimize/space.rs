@@ -90,7 +90,7 @@ pub fn sized_registers(
     let base = cost(model, cfg);
     REGISTERS
         .iter()
-        .filter(|reg| reg.uses.by(&cfg.h, cfg.iter))
+        .filter(|reg| reg.uses.by(cfg))
         .map(|reg| reg.id)
         .filter(|&r| {
             if ranges.get(r).is_none() {

@@ -42,12 +42,20 @@ pub enum RtlError {
          at most {RTL_MAX_LEN}"
     )]
     MaxLen(u32),
+    #[error(
+        "--method {0} has no RTL emitter (only the quadratic is emitted): \
+         `spanshade rtl` takes --method quadratic"
+    )]
+    Method(crate::config::Method),
 }
 
 /// Whether `dp` can be built: a hardware h method, every intermediate within the width limit,
 /// a dt ROM of reasonable size.
 pub fn check_buildable(dp: &Datapath) -> Result<(), RtlError> {
     let cfg = dp.config();
+    if cfg.method != crate::config::Method::Quadratic {
+        return Err(RtlError::Method(cfg.method));
+    }
     if cfg.h == HMethod::Exact {
         return Err(RtlError::ExactH);
     }

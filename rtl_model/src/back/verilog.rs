@@ -252,6 +252,7 @@ impl<'a> Design<'a> {
                         fl.push((RegId::D, qd.ovf));
                     }
                 }
+                other => unreachable!("check_buildable refuses non-quadratic steps ({other:?})"),
             }
             let fname = format!("f_step{}", k + 1);
             writeln!(

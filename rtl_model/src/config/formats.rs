@@ -173,7 +173,8 @@ mod tests {
         assert_eq!(
             all.join(" "),
             "s16f14 s16f14 s16f14 s15f14 s17f14 s17f14 s17f14 s16f14 u15f14 s25f22 s33f30 \
-             s24f22 u15f14 s18f14"
+             s24f22 u15f14 s18f14 s16f14 s24f22 u26f14 u23f22 s32f30 s32f30 s25f22 s25f22 \
+             s32f30 s24f22 s24f22 s25f22 s32f30 s24f22 s32f30 u23f22 u25f22"
         );
         for r in RegId::ALL {
             let mut g = f;

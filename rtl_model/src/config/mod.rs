@@ -6,6 +6,8 @@ mod dt;
 mod formats;
 mod h_method;
 mod iter_method;
+mod method;
+mod method_widths;
 mod reg;
 pub mod registers;
 mod widths;
@@ -14,6 +16,7 @@ pub use dt::{dt_frac_for_any_rounding, dt_frac_needed};
 pub use formats::{auto_guard_w, Formats};
 pub use h_method::{HMethod, HMethodError, CHEB2, CHEB3};
 pub use iter_method::{IterMethod, UnknownIterMethod};
+pub use method::{Method, UnknownMethod};
 pub use reg::UnknownRegister;
 pub use registers::{RegId, Register, NREG, REGISTERS};
 pub use widths::{intermediates, Intermediate, Sized, RTL_MAX_WIDTH};
@@ -37,6 +40,9 @@ pub struct DatapathConfig {
     pub max_len: u32,
     pub h: HMethod,
     pub iter: IterMethod,
+    /// The datapath (quadratic, nlerp, recurrence); left out of TOML when quadratic.
+    #[serde(default, skip_serializing_if = "Method::is_quadratic")]
+    pub method: Method,
     pub rounding: Rounding,
     pub overflow: OverflowMode,
     pub formats: Formats,
@@ -93,6 +99,7 @@ impl DatapathConfig {
             max_len,
             h: HMethod::Cheb2,
             iter: IterMethod::Fdiff,
+            method: Method::Quadratic,
             rounding: Rounding::Nearest,
             overflow: OverflowMode::Sat,
             formats: Formats::from_frac(frac, guard_w, guard_d, max_len)?,

@@ -40,7 +40,8 @@ mod tests {
         let e = "Z".parse::<RegId>().unwrap_err().to_string();
         assert_eq!(
             e,
-            "unknown register `Z`: expected one of in, r, h, coef, S, G, P, Q, dt, W, D, N, t, A"
+            "unknown register `Z`: expected one of in, r, h, coef, S, G, P, Q, dt, W, D, N, t, A, \
+             sin2, V, isin, sinp, cx, cy, cz, th, cos, sin, k, Dl, N1, L, Rn, m, ny"
         );
     }
 }

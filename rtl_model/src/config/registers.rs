@@ -32,7 +32,7 @@
 //! let cfg = DatapathConfig::default();
 //! let vectors: Vec<&str> = REGISTERS
 //!     .iter()
-//!     .filter(|r| r.shape == Shape::Vector && r.uses.by(&cfg.h, cfg.iter))
+//!     .filter(|r| r.shape == Shape::Vector && r.uses.by(&cfg))
 //!     .map(|r| r.name)
 //!     .collect();
 //! assert_eq!(vectors, ["in", "S", "G", "P", "Q", "W", "D", "N"]);
@@ -41,8 +41,9 @@
 //! assert_eq!(columns, ["fmt_N", "fmt_W", "fmt_D"]);
 //! ```
 
-use super::h_method::HMethod;
 use super::iter_method::IterMethod;
+use super::method::Method;
+use super::DatapathConfig;
 
 /// One word, or three (x, y, z) computed alike.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -80,22 +81,47 @@ pub enum Role {
 /// Which design points use a register's value (elsewhere its format changes nothing).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Uses {
+    /// Every design point, whatever its method.
     Always,
-    /// Only an h method with polynomial coefficients (not `exact`).
+    /// Only the quadratic with an h method with polynomial coefficients (not `exact`).
     PolynomialH,
-    /// Only that iteration method.
+    /// Only the quadratic with that iteration method.
     Iter(IterMethod),
+    /// Only these methods (whatever their h and iteration).
+    Methods(&'static [Method]),
 }
 
 impl Uses {
-    pub fn by(self, h: &HMethod, iter: IterMethod) -> bool {
+    /// Whether the design point `cfg` uses the register's value.
+    pub fn by(self, cfg: &DatapathConfig) -> bool {
         match self {
             Uses::Always => true,
-            Uses::PolynomialH => h.coefficients().is_some(),
-            Uses::Iter(m) => m == iter,
+            Uses::PolynomialH => {
+                cfg.method == Method::Quadratic && cfg.h.coefficients().is_some()
+            }
+            Uses::Iter(m) => cfg.method == Method::Quadratic && m == cfg.iter,
+            Uses::Methods(ms) => ms.contains(&cfg.method),
+        }
+    }
+
+    /// Whether the datapath of `method` has this register at all (whatever it uses of it for
+    /// the other choices of the design point). Listings — traces, golden sets, `span` — show
+    /// the registers of the design point's method.
+    pub fn in_method(self, method: Method) -> bool {
+        match self {
+            Uses::Always => true,
+            Uses::PolynomialH | Uses::Iter(_) => method == Method::Quadratic,
+            Uses::Methods(ms) => ms.contains(&method),
         }
     }
 }
+
+/// The quadratic alone.
+pub const QUADRATIC: Uses = Uses::Methods(&[Method::Quadratic]);
+/// nlerp alone.
+pub const NLERP: Uses = Uses::Methods(&[Method::Nlerp]);
+/// The recurrence alone.
+pub const RECURRENCE: Uses = Uses::Methods(&[Method::Recurrence]);
 
 /// The guard bits a register gets beyond `--frac F`'s fraction bits.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -294,14 +320,14 @@ register_table! {
     }
     /// r = Nl·Np.
     R "r" {
-        role: Role::Setup, shape: Shape::Scalar, uses: Uses::Always, reset: 0,
+        role: Role::Setup, shape: Shape::Scalar, uses: Uses::Methods(&[Method::Quadratic, Method::Recurrence]), reset: 0,
         frac: s(2, Guard::None),
         golden: Golden::Setup { file: "r.hex", name: "r" },
         trace: Some(TraceGroup::Setup), listing: 10, csv: 70,
     }
     /// h ≈ 1/sqrt(2(1 + r)) (signed: Horner's partial sums are negative).
     H "h" {
-        role: Role::Setup, shape: Shape::Scalar, uses: Uses::Always, reset: 0,
+        role: Role::Setup, shape: Shape::Scalar, uses: QUADRATIC, reset: 0,
         frac: s(2, Guard::None),
         golden: Golden::Setup { file: "h.hex", name: "h" },
         trace: Some(TraceGroup::Setup), listing: 20, csv: 80,
@@ -315,28 +341,28 @@ register_table! {
     }
     /// S = Nl + Np (3-vector).
     S "S" {
-        role: Role::Setup, shape: Shape::Vector, uses: Uses::Always, reset: 0,
+        role: Role::Setup, shape: Shape::Vector, uses: QUADRATIC, reset: 0,
         frac: s(3, Guard::None),
         golden: Golden::None,
         trace: Some(TraceGroup::Setup), listing: 40, csv: 100,
     }
     /// The span's coefficient G (3-vector).
     G "G" {
-        role: Role::Coefficient, shape: Shape::Vector, uses: Uses::Always, reset: 0,
+        role: Role::Coefficient, shape: Shape::Vector, uses: QUADRATIC, reset: 0,
         frac: s(3, Guard::None),
         golden: Golden::Setup { file: "g.hex", name: "G" },
         trace: Some(TraceGroup::Coefficients), listing: 50, csv: 30,
     }
     /// The span's coefficient P (3-vector).
     P "P" {
-        role: Role::Coefficient, shape: Shape::Vector, uses: Uses::Always, reset: 0,
+        role: Role::Coefficient, shape: Shape::Vector, uses: QUADRATIC, reset: 0,
         frac: s(3, Guard::None),
         golden: Golden::Setup { file: "p.hex", name: "P" },
         trace: Some(TraceGroup::Coefficients), listing: 60, csv: 40,
     }
     /// The span's coefficient Q = Nl (3-vector).
     Q "Q" {
-        role: Role::Coefficient, shape: Shape::Vector, uses: Uses::Always, reset: 0,
+        role: Role::Coefficient, shape: Shape::Vector, uses: QUADRATIC, reset: 0,
         frac: s(2, Guard::None),
         golden: Golden::Setup { file: "q.hex", name: "Q" },
         trace: Some(TraceGroup::Coefficients), listing: 70, csv: 50,
@@ -384,6 +410,128 @@ register_table! {
         frac: s(4, Guard::None),
         golden: Golden::None,
         trace: None, listing: 120, csv: 130,
+    }
+    /// Recurrence: 1 − r² = sin²ψ, the reciprocal square root's input (signed: a rounded r
+    /// may exceed 1, and 1 − r² <= 0 takes the zero detect).
+    Sin2 "sin2" {
+        role: Role::Setup, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
+        frac: s(2, Guard::None),
+        golden: Golden::Setup { file: "sin2.hex", name: "sin2" },
+        trace: Some(TraceGroup::Setup), listing: 12, csv: 140,
+    }
+    /// Recurrence: V = Np − r·Nl (3-vector; sinψ times the unit vector U).
+    VecV "V" {
+        role: Role::Setup, shape: Shape::Vector, uses: RECURRENCE, reset: 0,
+        frac: s(2, Guard::W),
+        golden: Golden::Setup { file: "v.hex", name: "V" },
+        trace: Some(TraceGroup::Setup), listing: 13, csv: 150,
+    }
+    /// Recurrence: 1/sinψ = rsqrt(1 − r²) (0 where 1 − r² <= 0: no second direction).
+    Isin "isin" {
+        role: Role::Setup, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
+        frac: u(12),
+        golden: Golden::Setup { file: "isin.hex", name: "isin" },
+        trace: Some(TraceGroup::Setup), listing: 14, csv: 160,
+    }
+    /// Recurrence: sinψ = (1 − r²)·(1/sinψ), the CORDIC's y input.
+    Sinp "sinp" {
+        role: Role::Setup, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
+        frac: FracRule { guard: Guard::W, ..u(1) },
+        golden: Golden::Setup { file: "sinp.hex", name: "sinp" },
+        trace: Some(TraceGroup::Setup), listing: 15, csv: 170,
+    }
+    /// Recurrence: the CORDIC's x (vectoring: from r; rotation: to cos θ).
+    Cx "cx" {
+        role: Role::Setup, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
+        frac: s(2, Guard::D),
+        golden: Golden::None,
+        trace: Some(TraceGroup::Setup), listing: 16, csv: 180,
+    }
+    /// Recurrence: the CORDIC's y (vectoring: from sinψ to 0; rotation: to sin θ).
+    Cy "cy" {
+        role: Role::Setup, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
+        frac: s(2, Guard::D),
+        golden: Golden::None,
+        trace: Some(TraceGroup::Setup), listing: 17, csv: 190,
+    }
+    /// Recurrence: the CORDIC's angle z (vectoring: to ψ; rotation: from θ to 0); its format
+    /// also holds the arctangent ROM and sets the number of CORDIC iterations.
+    Cz "cz" {
+        role: Role::Setup, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
+        frac: s(3, Guard::W),
+        golden: Golden::None,
+        trace: Some(TraceGroup::Setup), listing: 18, csv: 200,
+    }
+    /// Recurrence: θ = ψ·dt, the angle between neighbouring pixels (signed: the CORDIC's ψ of
+    /// parallel normals may end a hair below 0).
+    Th "th" {
+        role: Role::Setup, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
+        frac: s(3, Guard::W),
+        golden: Golden::Setup { file: "th.hex", name: "th" },
+        trace: Some(TraceGroup::Setup), listing: 32, csv: 210,
+    }
+    /// Recurrence: c = cos θ, the recurrence's one multiplier (its error grows with k²).
+    Cos "cos" {
+        role: Role::Coefficient, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
+        frac: s(2, Guard::D),
+        golden: Golden::Setup { file: "cos.hex", name: "cos" },
+        trace: Some(TraceGroup::Coefficients), listing: 33, csv: 220,
+    }
+    /// Recurrence: sin θ.
+    Sin "sin" {
+        role: Role::Setup, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
+        frac: s(2, Guard::W),
+        golden: Golden::Setup { file: "sin.hex", name: "sin" },
+        trace: Some(TraceGroup::Setup), listing: 34, csv: 230,
+    }
+    /// Recurrence: k = sin θ / sin ψ (bounded where 1/sinψ is not: V is sinψ·U).
+    Ratio "k" {
+        role: Role::Setup, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
+        frac: s(2, Guard::W),
+        golden: Golden::Setup { file: "k.hex", name: "k" },
+        trace: Some(TraceGroup::Setup), listing: 35, csv: 240,
+    }
+    /// nlerp: Δ = (Np − Nl)·dt, L's step (3-vector).
+    Dl "Dl" {
+        role: Role::Coefficient, shape: Shape::Vector, uses: NLERP, reset: 0,
+        frac: s(3, Guard::W),
+        golden: Golden::Setup { file: "dl.hex", name: "Dl" },
+        trace: Some(TraceGroup::Coefficients), listing: 75, csv: 250,
+    }
+    /// Recurrence: pixel 1, c·Nl + k·V (3-vector).
+    N1 "N1" {
+        role: Role::Coefficient, shape: Shape::Vector, uses: RECURRENCE, reset: 0,
+        frac: s(2, Guard::D),
+        golden: Golden::Setup { file: "n1.hex", name: "N1" },
+        trace: Some(TraceGroup::Coefficients), listing: 76, csv: 260,
+    }
+    /// nlerp: L = lerp(Nl, Np, t), stepped by L += Δ (3-vector).
+    Lerp "L" {
+        role: Role::Iteration, shape: Shape::Vector, uses: NLERP, reset: 0,
+        frac: s(2, Guard::W),
+        golden: Golden::None,
+        trace: Some(TraceGroup::DifferenceEngine), listing: 85, csv: 270,
+    }
+    /// Recurrence: the state, pixels k and k+1 (3-vectors); the trace shows pixel k+1's.
+    Rn "Rn" {
+        role: Role::Iteration, shape: Shape::Vector, uses: RECURRENCE, reset: 0,
+        frac: s(2, Guard::D),
+        golden: Golden::None,
+        trace: Some(TraceGroup::DifferenceEngine), listing: 86, csv: 280,
+    }
+    /// nlerp: m = |L|², rounded, the reciprocal square root's input per pixel.
+    Mag2 "m" {
+        role: Role::Wire, shape: Shape::Scalar, uses: NLERP, reset: 0,
+        frac: FracRule { guard: Guard::W, ..u(1) },
+        golden: Golden::None,
+        trace: None, listing: 130, csv: 290,
+    }
+    /// nlerp: y = rsqrt(m) = 1/|L| per pixel.
+    Ny "ny" {
+        role: Role::Wire, shape: Shape::Scalar, uses: NLERP, reset: 0,
+        frac: FracRule { guard: Guard::W, ..u(3) },
+        golden: Golden::None,
+        trace: None, listing: 140, csv: 300,
     }
 }
 

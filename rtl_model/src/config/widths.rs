@@ -4,7 +4,7 @@
 //! a product needs the sum of its operands' magnitude bits, a sum one bit more than its larger
 //! aligned operand.
 
-use super::{ConfigError, DatapathConfig, IterMethod, RegId};
+use super::{ConfigError, DatapathConfig, IterMethod, Method, RegId};
 use crate::fixed_point::Format;
 
 #[derive(Clone, Copy)]
@@ -49,6 +49,9 @@ fn fits(op: &'static str, b: Bits) -> Result<Bits, ConfigError> {
 }
 
 pub fn check(cfg: &DatapathConfig) -> Result<(), ConfigError> {
+    if cfg.method != Method::Quadratic {
+        return super::method_widths::check(cfg);
+    }
     let f = &cfg.formats;
     let (inp, r, h, coef, s, g, p, dt) = (
         of(f[RegId::In]),
@@ -180,6 +183,9 @@ pub const RTL_MAX_WIDTH: u32 = 128;
 /// emitter sizes its wires by the same rules ([`Sized`]); `spanshade config --widths` prints
 /// this table.
 pub fn intermediates(cfg: &DatapathConfig) -> Vec<Intermediate> {
+    if cfg.method != Method::Quadratic {
+        return super::method_widths::intermediates(cfg);
+    }
     let f = &cfg.formats;
     let mut v = Vec::new();
     let mut put = |key: &str, stage: &'static str, expr: &str, size: Sized| {

@@ -3,7 +3,7 @@
 
 use super::adder::EVEN;
 use super::{add, mul, Datapath, IterRegs, SetupRegs, Vec3Raw};
-use crate::config::{IterMethod, RegId};
+use crate::config::{IterMethod, Method, RegId};
 use crate::fixed_point::{Exact, Rounding};
 
 impl Datapath {
@@ -21,9 +21,25 @@ impl Datapath {
             w: s.w0,
             d: s.d,
             n: [0; 3],
+            dl: s.dl,
+            l: [0; 3],
+            cos: s.rec.cos,
+            ra: [0; 3],
+            rb: [0; 3],
             ovf: s.ovf,
         };
         let cycle = self.pixel_cycle(0);
+        match self.config().method {
+            Method::Quadratic => {}
+            Method::Nlerp => {
+                self.nlerp_load(&mut it, s, cycle);
+                return it;
+            }
+            Method::Recurrence => {
+                self.recurrence_load(&mut it, s, cycle);
+                return it;
+            }
+        }
         match self.config().iter {
             IterMethod::Fdiff => {
                 for c in 0..3 {
@@ -48,6 +64,11 @@ impl Datapath {
     /// one happens.
     #[inline]
     pub fn advance_by(&self, it: &mut IterRegs, steps: u32, mut emit: impl FnMut(&Vec3Raw)) {
+        match self.config().method {
+            Method::Quadratic => {}
+            Method::Nlerp => return self.nlerp_advance(it, steps, emit),
+            Method::Recurrence => return self.recurrence_advance(it, steps, emit),
+        }
         match self.config().iter {
             // Narrow adders with trunc or nearest rounding are always accumulators, so the
             // loop below them only ever sees `even`.

@@ -105,7 +105,10 @@ mod adder;
 mod batch;
 mod cycle;
 mod iterate;
+mod nlerp;
 mod overflow;
+mod recurrence;
+mod rsqrt_use;
 mod regs;
 mod setup;
 mod setup64;
@@ -115,10 +118,11 @@ pub use cycle::{
     next_state, CycleView, Inputs, NoObserver, Observer, Outputs, Simulator, StreamSummary,
 };
 pub use overflow::SpanOverflow;
-pub use regs::{IterRegs, Regs, SetupRegs};
+pub use recurrence::{cordic_iters, MAX_CORDIC_ITERS};
+pub use regs::{IterRegs, RecSetup, Regs, SetupRegs};
 pub use span::{SpanError, SpanInput, Vec3Raw};
 
-use crate::config::{ConfigError, DatapathConfig, RegId, NREG};
+use crate::config::{ConfigError, DatapathConfig, Method, RegId, NREG};
 use crate::fixed_point::{quantize_raw, Exact, Format, Fx, OverflowMode, Rounding};
 
 /// A setup clock.
@@ -130,6 +134,30 @@ pub enum SetupStep {
     G,
     PQ,
     Diff,
+    /// nlerp: dt = ROM(len).
+    NlerpDt,
+    /// nlerp: Δ = q((Np − Nl)·dt).
+    NlerpDelta,
+    /// Recurrence: r and dt.
+    RecPrep,
+    /// Recurrence: 1 − r² and V = Np − r·Nl.
+    RecSin2,
+    /// Recurrence: 1/sinψ by the reciprocal square root.
+    RecIsin,
+    /// Recurrence: sinψ, and the vectoring CORDIC's start.
+    RecSinp,
+    /// Recurrence: vectoring CORDIC iteration i (z → ψ).
+    Vector(u32),
+    /// Recurrence: θ = ψ·dt, and the rotation CORDIC's start.
+    RecTheta,
+    /// Recurrence: rotation CORDIC iteration i ((x, y) → (cos θ, sin θ)).
+    Rotate(u32),
+    /// Recurrence: cos θ and sin θ from the CORDIC.
+    RecCosSin,
+    /// Recurrence: k = sin θ / sin ψ.
+    RecK,
+    /// Recurrence: pixel 1, N1 = c·Nl + k·V.
+    RecN1,
 }
 
 impl SetupStep {
@@ -140,6 +168,18 @@ impl SetupStep {
             SetupStep::G => "G",
             SetupStep::PQ => "PQ",
             SetupStep::Diff => "W0D",
+            SetupStep::NlerpDt => "dt",
+            SetupStep::NlerpDelta => "Dl",
+            SetupStep::RecPrep => "prep",
+            SetupStep::RecSin2 => "sin2",
+            SetupStep::RecIsin => "isin",
+            SetupStep::RecSinp => "sinp",
+            SetupStep::Vector(_) => "vector",
+            SetupStep::RecTheta => "th",
+            SetupStep::Rotate(_) => "rotate",
+            SetupStep::RecCosSin => "cossin",
+            SetupStep::RecK => "k",
+            SetupStep::RecN1 => "N1",
         }
     }
 }
@@ -158,6 +198,8 @@ pub struct Datapath {
     /// The fdiff loop's adders: N + W into N, W + D into W.
     add_nw: adder::Adder,
     add_wd: adder::Adder,
+    /// The recurrence's CORDIC constants (arctangent ROM, 1/gain), raw in their formats.
+    cordic: recurrence::Cordic,
     /// The batch driver's setup may run in `i64` (every format fits; see `setup64.rs`).
     setup64: bool,
 }
@@ -176,9 +218,17 @@ impl Datapath {
             coef.push(x.raw());
             coef_overflows += o as u32;
         }
-        let mut schedule = vec![SetupStep::Prep];
-        schedule.extend((0..cfg.h.steps()).map(SetupStep::H));
-        schedule.extend([SetupStep::G, SetupStep::PQ, SetupStep::Diff]);
+        let schedule = match cfg.method {
+            Method::Quadratic => {
+                let mut v = vec![SetupStep::Prep];
+                v.extend((0..cfg.h.steps()).map(SetupStep::H));
+                v.extend([SetupStep::G, SetupStep::PQ, SetupStep::Diff]);
+                v
+            }
+            Method::Nlerp => nlerp::schedule(),
+            Method::Recurrence => recurrence::schedule(&cfg),
+        };
+        let cordic = recurrence::Cordic::new(&cfg);
         let f = &cfg.formats;
         let (n, w, d) = (f[RegId::N], f[RegId::W], f[RegId::D]);
         let add_nw = adder::Adder::new(n, w, n, cfg.rounding, cfg.overflow);
@@ -193,9 +243,11 @@ impl Datapath {
             coef,
             coef_overflows,
             schedule,
+            cordic,
             setup64: false,
         };
-        dp.setup64 = dp.setup_fits_i64();
+        // the i64 setup is the quadratic's alone; the other methods take the general steps
+        dp.setup64 = dp.cfg.method == Method::Quadratic && dp.setup_fits_i64();
         Ok(dp)
     }
 

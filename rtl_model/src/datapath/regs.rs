@@ -24,7 +24,29 @@ pub struct SetupRegs {
     /// W0, in W's format.
     pub w0: Vec3Raw,
     pub d: Vec3Raw,
+    /// nlerp's step Δ.
+    pub dl: Vec3Raw,
+    /// The recurrence's setup registers (see `datapath/recurrence.rs`).
+    pub rec: RecSetup,
     pub ovf: SpanOverflow,
+}
+
+/// The recurrence's setup registers: 1 − r², V, 1/sinψ, sinψ, the CORDIC's x, y, z, θ, cos θ,
+/// sin θ, k and pixel 1.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub struct RecSetup {
+    pub sin2: i128,
+    pub v: Vec3Raw,
+    pub isin: i128,
+    pub sinp: i128,
+    pub cx: i128,
+    pub cy: i128,
+    pub cz: i128,
+    pub th: i128,
+    pub cos: i128,
+    pub sin: i128,
+    pub k: i128,
+    pub n1: Vec3Raw,
 }
 
 impl SetupRegs {
@@ -61,7 +83,28 @@ impl SetupRegs {
             RegId::Q => &self.q,
             RegId::W => &self.w0,
             RegId::D => &self.d,
-            RegId::In | RegId::Coef | RegId::N | RegId::T | RegId::A => return None,
+            RegId::Dl => &self.dl,
+            RegId::Sin2 => from_ref(&self.rec.sin2),
+            RegId::VecV => &self.rec.v,
+            RegId::Isin => from_ref(&self.rec.isin),
+            RegId::Sinp => from_ref(&self.rec.sinp),
+            RegId::Cx => from_ref(&self.rec.cx),
+            RegId::Cy => from_ref(&self.rec.cy),
+            RegId::Cz => from_ref(&self.rec.cz),
+            RegId::Th => from_ref(&self.rec.th),
+            RegId::Cos => from_ref(&self.rec.cos),
+            RegId::Sin => from_ref(&self.rec.sin),
+            RegId::Ratio => from_ref(&self.rec.k),
+            RegId::N1 => &self.rec.n1,
+            RegId::In
+            | RegId::Coef
+            | RegId::N
+            | RegId::T
+            | RegId::A
+            | RegId::Lerp
+            | RegId::Rn
+            | RegId::Mag2
+            | RegId::Ny => return None,
         })
     }
 }
@@ -80,6 +123,13 @@ pub struct IterRegs {
     pub w: Vec3Raw,
     pub d: Vec3Raw,
     pub n: Vec3Raw,
+    /// nlerp: the step Δ and the interpolated L.
+    pub dl: Vec3Raw,
+    pub l: Vec3Raw,
+    /// Recurrence: c = cos θ, and the state: pixel k (`ra`) and pixel k+1 (`rb`), in Rn.
+    pub cos: i128,
+    pub ra: Vec3Raw,
+    pub rb: Vec3Raw,
     pub ovf: SpanOverflow,
 }
 
@@ -95,9 +145,12 @@ impl IterRegs {
             RegId::W => &self.w,
             RegId::D => &self.d,
             RegId::N => &self.n,
-            RegId::In | RegId::R | RegId::H | RegId::Coef | RegId::S | RegId::T | RegId::A => {
-                return None
-            }
+            RegId::Dl => &self.dl,
+            RegId::Lerp => &self.l,
+            RegId::Cos => from_ref(&self.cos),
+            // the newest state word: pixel k+1 (pixel k is N before its rounding)
+            RegId::Rn => &self.rb,
+            _ => return None,
         })
     }
 }

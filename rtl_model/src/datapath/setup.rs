@@ -10,6 +10,19 @@ impl Datapath {
         let cycle = k as u32 + 1;
         match self.schedule()[k] {
             SetupStep::Prep => self.prep(s, cycle),
+            step @ (SetupStep::NlerpDt | SetupStep::NlerpDelta) => {
+                self.nlerp_setup(step, s, cycle)
+            }
+            step @ (SetupStep::RecPrep
+            | SetupStep::RecSin2
+            | SetupStep::RecIsin
+            | SetupStep::RecSinp
+            | SetupStep::Vector(_)
+            | SetupStep::RecTheta
+            | SetupStep::Rotate(_)
+            | SetupStep::RecCosSin
+            | SetupStep::RecK
+            | SetupStep::RecN1) => self.recurrence_setup(step, s, cycle),
             SetupStep::H(j) => self.h_step(j, s, cycle),
             SetupStep::G => {
                 let four_h = self.ex(RegId::H, s.h).scale_pow2(2);
@@ -41,16 +54,26 @@ impl Datapath {
     }
 
     fn prep(&self, s: &mut SetupRegs, cycle: u32) {
+        self.dot_r(s, cycle);
+        for c in 0..3 {
+            let e = add(self.ex(RegId::In, s.nl[c]), self.ex(RegId::In, s.np[c]));
+            s.s[c] = self.q(RegId::S, e, &mut s.ovf, cycle);
+        }
+        self.dt_rom_step(s, cycle);
+    }
+
+    /// r = q_r(Nl·Np), one rounding for the whole dot product.
+    pub(super) fn dot_r(&self, s: &mut SetupRegs, cycle: u32) {
         let mut dot = Exact::new(0, 0);
         for c in 0..3 {
             let p = mul(self.ex(RegId::In, s.nl[c]), self.ex(RegId::In, s.np[c]));
             dot = add(dot, p);
         }
         s.r = self.q(RegId::R, dot, &mut s.ovf, cycle);
-        for c in 0..3 {
-            let e = add(self.ex(RegId::In, s.nl[c]), self.ex(RegId::In, s.np[c]));
-            s.s[c] = self.q(RegId::S, e, &mut s.ovf, cycle);
-        }
+    }
+
+    /// dt = ROM(len): 1/(len − 1) rounded into dt, 0 for len 1.
+    pub(super) fn dt_rom_step(&self, s: &mut SetupRegs, cycle: u32) {
         s.dt = if s.len >= 2 {
             let (raw, o) = reciprocal_raw(
                 (s.len - 1) as u64,

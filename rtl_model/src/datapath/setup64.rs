@@ -178,6 +178,8 @@ impl Datapath {
                         s.d[c] = self.q64(D, d, s, cycle);
                     }
                 }
+                // the quadratic's path alone: other methods take the general steps
+                _ => return None,
             }
         }
         Some(())
