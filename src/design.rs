@@ -1,7 +1,7 @@
 //! The design-point flags every command shares, resolved once into a validated design point.
 
 use anyhow::{anyhow, Context};
-use rtl_model::config::{DatapathConfig, Formats, HMethod, IterMethod};
+use rtl_model::config::{DatapathConfig, Formats, HMethod, IterMethod, Method, RegId, REGISTERS};
 use rtl_model::fixed_point::{OverflowMode, Rounding};
 use std::path::PathBuf;
 
@@ -26,9 +26,14 @@ pub struct DesignArgs {
     /// h method: exact, cheb2, cheb3, or poly:c0,c1,... (ascending powers).
     #[arg(long = "h", value_name = "METHOD")]
     pub h: Option<HMethod>,
-    /// Iteration method: fdiff (N += W, W += D) or horner.
+    /// Iteration method of the quadratic: fdiff (N += W, W += D) or horner.
     #[arg(long, value_name = "METHOD")]
     pub iter: Option<IterMethod>,
+    /// Datapath: quadratic (the paper's; --h and --iter choose its h and iteration), nlerp
+    /// (lerp + per-pixel reciprocal square root) or recurrence (slerp by N(k+1) = 2c·N(k) −
+    /// N(k−1), c and sin θ by CORDIC in setup).
+    #[arg(long, value_name = "METHOD")]
+    pub method: Option<Method>,
     /// Rounding at every quantization: trunc, nearest, even.
     #[arg(long)]
     pub rounding: Option<Rounding>,
@@ -64,6 +69,10 @@ impl DesignArgs {
         if let Some(i) = self.iter {
             cfg.iter = i;
         }
+        if let Some(m) = self.method {
+            cfg.method = m;
+        }
+        self.check_method_flags(&cfg)?;
         if let Some(r) = self.rounding {
             cfg.rounding = r;
         }
@@ -76,6 +85,49 @@ impl DesignArgs {
         }
         cfg.validate().map_err(|e| anyhow!("design point: {e}"))?;
         Ok(cfg)
+    }
+}
+
+impl DesignArgs {
+    /// A flag or `--fmt` register the design point's method does not use is an error, not a
+    /// silent no-op.
+    fn check_method_flags(&self, cfg: &DatapathConfig) -> anyhow::Result<()> {
+        let m = cfg.method;
+        if m != Method::Quadratic {
+            if let Some(h) = &self.h {
+                return Err(anyhow!(
+                    "--h {h}: h is the quadratic's; --method {m} does not use it \
+                     (drop --h, or use --method quadratic)"
+                ));
+            }
+            if let Some(i) = self.iter {
+                return Err(anyhow!(
+                    "--iter {i}: the iteration method is the quadratic's; --method {m} has its \
+                     own (drop --iter, or use --method quadratic)"
+                ));
+            }
+        }
+        for spec in &self.fmt {
+            let Some((reg, _)) = spec.split_once('=') else {
+                continue; // apply_override names the syntax error
+            };
+            if let Ok(r) = reg.parse::<RegId>() {
+                if !r.reg().uses.in_method(m) {
+                    let ours: Vec<&str> = REGISTERS
+                        .iter()
+                        .filter(|x| x.uses.in_method(m))
+                        .map(|x| x.name)
+                        .collect();
+                    return Err(anyhow!(
+                        "--fmt {spec}: register {} is not in --method {m}'s datapath (its \
+                         registers: {})",
+                        r.name(),
+                        ours.join(", ")
+                    ));
+                }
+            }
+        }
+        Ok(())
     }
 }
 

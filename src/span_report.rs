@@ -2,7 +2,7 @@
 //! `spanshade span` prints (its setup registers, its overflows, its pixels).
 
 use crate::metrics::PixelError;
-use crate::reference::{slerp, Coefficients};
+use crate::reference::{slerp, FloatMethod};
 use crate::workload::{t_of, SpanF64};
 use anyhow::anyhow;
 use rtl_model::config::registers::{in_listing_order, Golden};
@@ -103,7 +103,7 @@ fn value(fmt: Format, raw: i128) -> f64 {
 /// listing order.
 fn setup_rows(dp: &Datapath, s: &SetupRegs) -> Vec<RegRow> {
     let mut rows = Vec::new();
-    for reg in in_listing_order() {
+    for reg in in_listing_order().filter(|r| r.uses.in_method(dp.config().method)) {
         let Golden::Setup { name, .. } = reg.golden else {
             continue;
         };
@@ -147,9 +147,8 @@ pub fn run_one(dp: &Datapath, span: &SpanF64) -> anyhow::Result<SpanReport> {
     let mut out = Vec::new();
     let ovf = dp.run_span(&input, &mut out);
     let nf = dp.format(RegId::N);
-    let coeffs = Coefficients::new(span.nl, span.np, &dp.config().h);
     let mut floor = Vec::new();
-    coeffs.pixels(dp.config().iter, out.len(), &mut floor);
+    FloatMethod::of(dp.config()).pixels(span.nl, span.np, out.len(), &mut floor);
     let mut pixels = Vec::with_capacity(out.len());
     let (mut max_err, mut floor_max) = (0.0f64, 0.0f64);
     // ψ = 180°: slerp's sin ψ is 0 and its fallback (normalised lerp) has the zero vector at

@@ -7,7 +7,7 @@ mod common;
 use common::*;
 
 use rtl_model::config::registers::{Golden, Shape, AXES};
-use rtl_model::config::{DatapathConfig, Formats, RegId, NREG, REGISTERS};
+use rtl_model::config::{DatapathConfig, Formats, Method, RegId, NREG, REGISTERS};
 use rtl_model::datapath::{Simulator, SpanOverflow};
 use rtl_model::Datapath;
 use spanshade::output::{render, OutputFormat};
@@ -56,6 +56,7 @@ fn the_sweep_has_one_fmt_column_per_register() {
         config: "dp000".into(),
         label: "x".into(),
         formats,
+        method: "quadratic".into(),
         h: "cheb2".into(),
         iter: "fdiff".into(),
         rounding: "nearest".into(),
@@ -104,8 +105,15 @@ fn the_sweep_has_one_fmt_column_per_register() {
 
 #[test]
 fn golden_sets_record_every_register_the_table_says() {
+    for m in Method::ALL {
+        golden_set_of(m);
+    }
+}
+
+/// A set of a design point of method `m` has a file for each register of m's datapath.
+fn golden_set_of(method: Method) {
     let mut want = Vec::new();
-    for r in &REGISTERS {
+    for r in REGISTERS.iter().filter(|r| r.uses.in_method(method)) {
         match r.golden {
             Golden::Inputs(ends) => want.extend(ends.map(|e| e.0.to_string())),
             Golden::Setup { file, .. } | Golden::Pixels(file) => want.push(file.to_string()),
@@ -113,7 +121,11 @@ fn golden_sets_record_every_register_the_table_says() {
         }
     }
     let dir = tempfile::tempdir().unwrap();
-    let dp = Datapath::new(DatapathConfig::default()).unwrap();
+    let cfg = DatapathConfig {
+        method,
+        ..DatapathConfig::default()
+    };
+    let dp = Datapath::new(cfg).unwrap();
     let params = spanshade::golden::GoldenParams {
         seed: 1,
         spans: 3,
@@ -126,13 +138,28 @@ fn golden_sets_record_every_register_the_table_says() {
     want.push("len.hex".into());
     // the files that are no register's: timing, flags, counts, digest
     want.extend(spanshade::golden::TIMING_FILES.map(String::from));
-    assert_eq!(set(files.clone()), set(want), "{files:?}");
-    assert!(spanshade::golden::check(dir.path()).unwrap().passed());
+    assert_eq!(set(files.clone()), set(want), "{method}: {files:?}");
+    assert!(
+        spanshade::golden::check(dir.path()).unwrap().passed(),
+        "{method}"
+    );
 }
 
 #[test]
 fn traces_show_every_traced_register_in_its_scope_and_savefile_group() {
-    let dp = Datapath::new(DatapathConfig::default()).unwrap();
+    for m in Method::ALL {
+        trace_of(m);
+    }
+}
+
+/// A trace of a design point of method `m` shows the traced registers of m's datapath, and
+/// no other register.
+fn trace_of(m: Method) {
+    let cfg = DatapathConfig {
+        method: m,
+        ..DatapathConfig::default()
+    };
+    let dp = Datapath::new(cfg).unwrap();
     let spans = [SpanF64 {
         nl: [1.0, 0.0, 0.0],
         np: [0.0, 1.0, 0.0],
@@ -146,12 +173,12 @@ fn traces_show_every_traced_register_in_its_scope_and_savefile_group() {
     obs.finish().unwrap();
     let header = vcd::Parser::new(&bytes[..]).parse_header().unwrap();
     let save = spanshade::trace::gtkw::savefile(&dp, "t.vcd", "t.gtkw", 20);
-    for r in REGISTERS.iter() {
+    for r in REGISTERS.iter().filter(|r| r.uses.in_method(m)) {
         let Some(group) = r.trace else { continue };
         for n in names(r, r.name) {
             assert!(
                 header.find_var(&["spanshade", group.scope(), &n]).is_some(),
-                "{n} in scope {}",
+                "{m}: {n} in scope {}",
                 group.scope()
             );
             assert!(
@@ -169,7 +196,9 @@ fn traces_show_every_traced_register_in_its_scope_and_savefile_group() {
             r.name
         );
     }
-    let untraced = REGISTERS.iter().filter(|r| r.trace.is_none());
+    let untraced = REGISTERS
+        .iter()
+        .filter(|r| r.trace.is_none() || !r.uses.in_method(m));
     for r in untraced {
         for n in names(r, r.name) {
             for scope in ["setup", "coefficients", "iteration"] {
@@ -181,8 +210,24 @@ fn traces_show_every_traced_register_in_its_scope_and_savefile_group() {
 
 #[test]
 fn span_lists_every_setup_register_golden_sets_record() {
+    for m in Method::ALL {
+        span_listing_of(m);
+    }
+}
+
+fn span_listing_of(m: Method) {
     let o = spanshade(&[
-        "span", "--nl", "1,0,0", "--np", "0,1,0", "--len", "5", "--format", "json",
+        "span",
+        "--nl",
+        "1,0,0",
+        "--np",
+        "0,1,0",
+        "--len",
+        "5",
+        "--format",
+        "json",
+        "--method",
+        m.name(),
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let doc: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
@@ -193,10 +238,10 @@ fn span_lists_every_setup_register_golden_sets_record() {
         .map(|r| r["register"].as_str().unwrap().to_string())
         .collect();
     let mut want = Vec::new();
-    for r in &REGISTERS {
+    for r in REGISTERS.iter().filter(|r| r.uses.in_method(m)) {
         if let Golden::Setup { name, .. } = r.golden {
             want.extend(names(r, name));
         }
     }
-    assert_eq!(set(shown.clone()), set(want), "{shown:?}");
+    assert_eq!(set(shown.clone()), set(want), "{m}: {shown:?}");
 }

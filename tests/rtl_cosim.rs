@@ -54,15 +54,20 @@ fn every_committed_set_passes_the_generated_rtl_in_icarus() {
         let m = read_manifest(&set).unwrap();
         match v {
             None => {
-                // exact h has no hardware: the one set the RTL cannot take, and says why
-                assert_eq!(
-                    m.design.h,
-                    rtl_model::config::HMethod::Exact,
-                    "{}",
-                    set.display()
-                );
+                // exact h and the non-quadratic methods have no hardware emitter: the sets the
+                // RTL cannot take, and it says why
                 let e = spanshade::rtl::texts(&datapath(&set), None).unwrap_err();
-                assert!(e.to_string().contains("cheb2"), "{e}");
+                if m.design.method == rtl_model::config::Method::Quadratic {
+                    assert_eq!(
+                        m.design.h,
+                        rtl_model::config::HMethod::Exact,
+                        "{}",
+                        set.display()
+                    );
+                    assert!(e.to_string().contains("cheb2"), "{e}");
+                } else {
+                    assert!(e.to_string().contains("--method"), "{e}");
+                }
             }
             Some(v) => {
                 simulated += 1;

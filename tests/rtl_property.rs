@@ -37,6 +37,23 @@ D = "s14f11"
 N = "s9f7"
 t = "s2f5"
 A = "s7f3"
+sin2 = "s16f14"
+V = "s24f22"
+isin = "u26f14"
+sinp = "u23f22"
+cx = "s32f30"
+cy = "s32f30"
+cz = "s25f22"
+th = "s25f22"
+cos = "s32f30"
+sin = "s24f22"
+k = "s24f22"
+Dl = "s25f22"
+N1 = "s32f30"
+L = "s24f22"
+Rn = "s32f30"
+m = "u23f22"
+ny = "u25f22"
 "#,
 ];
 
@@ -80,6 +97,7 @@ fn design(rng: &mut ChaCha8Rng) -> Datapath {
             max_len,
             h,
             iter: IterMethod::ALL[rng.gen_range(0..2)],
+            method: Default::default(),
             rounding: Rounding::ALL[rng.gen_range(0..3)],
             overflow: OverflowMode::ALL[rng.gen_range(0..2)],
             formats,

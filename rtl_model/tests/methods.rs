@@ -32,7 +32,10 @@ fn slerp(nl: [f64; 3], np: [f64; 3], t: f64) -> [f64; 3] {
     if psi < 1e-12 {
         return nl;
     }
-    let (a, b) = (((1.0 - t) * psi).sin() / psi.sin(), (t * psi).sin() / psi.sin());
+    let (a, b) = (
+        ((1.0 - t) * psi).sin() / psi.sin(),
+        (t * psi).sin() / psi.sin(),
+    );
     [0, 1, 2].map(|c| a * nl[c] + b * np[c])
 }
 
@@ -43,11 +46,7 @@ fn nlerp(nl: [f64; 3], np: [f64; 3], t: f64) -> [f64; 3] {
 /// Max |N − want(t)| (vector length) over a span, and the span's overflow total. t is
 /// i·dt with the dt ROM's rounded step: dt's own rounding (common to every method) is not
 /// what these tests look at.
-fn max_err(
-    dp: &Datapath,
-    s: &SpanInput,
-    want: impl Fn(f64) -> [f64; 3],
-) -> (f64, u64) {
+fn max_err(dp: &Datapath, s: &SpanInput, want: impl Fn(f64) -> [f64; 3]) -> (f64, u64) {
     let mut out = Vec::new();
     let o = dp.run_span(s, &mut out);
     let lsb = dp.format(RegId::N).lsb();
@@ -68,7 +67,10 @@ fn the_recurrence_follows_slerp_at_any_length() {
     const LIMIT: f64 = 2.5e-4;
     let dp = Datapath::new(cfg(Method::Recurrence, 14, 256)).unwrap();
     let mut worst: f64 = 0.0;
-    for (k, psi_deg) in [0.5f64, 3.0, 20.0, 45.0, 89.0, 90.0, 120.0].into_iter().enumerate() {
+    for (k, psi_deg) in [0.5f64, 3.0, 20.0, 45.0, 89.0, 90.0, 120.0]
+        .into_iter()
+        .enumerate()
+    {
         for len in [2u32, 3, 7, 64, 256] {
             let (nl, np) = pair(psi_deg.to_radians(), 0.4 * k as f64);
             let s = dp.span_from_f64(nl, np, len as u64).unwrap();
@@ -87,7 +89,10 @@ fn nlerp_follows_float_nlerp() {
     const LIMIT: f64 = 8e-5;
     let dp = Datapath::new(cfg(Method::Nlerp, 14, 256)).unwrap();
     let mut worst: f64 = 0.0;
-    for (k, psi_deg) in [0.5f64, 3.0, 20.0, 45.0, 90.0, 120.0].into_iter().enumerate() {
+    for (k, psi_deg) in [0.5f64, 3.0, 20.0, 45.0, 90.0, 120.0]
+        .into_iter()
+        .enumerate()
+    {
         for len in [2u32, 3, 7, 64, 256] {
             let (nl, np) = pair(psi_deg.to_radians(), 0.4 * k as f64);
             let s = dp.span_from_f64(nl, np, len as u64).unwrap();
@@ -115,7 +120,10 @@ fn edge_cases_emit_the_end_normals() {
             assert_eq!(o.total(), 0, "{method} parallel len {len}: {}", o.summary());
             for n in &out {
                 for c in 0..3 {
-                    assert!((n[c] as f64 * lsb - nl[c]).abs() < 1e-4, "{method} ψ=0 len {len}");
+                    assert!(
+                        (n[c] as f64 * lsb - nl[c]).abs() < 1e-4,
+                        "{method} ψ=0 len {len}"
+                    );
                 }
             }
         }
@@ -124,12 +132,18 @@ fn edge_cases_emit_the_end_normals() {
         dp.run_span(&s, &mut out);
         assert_eq!(out.len(), 1);
         let in_lsb = dp.format(RegId::In).lsb();
-        let (got, nl_in) = (out[0].map(|x| x as f64 * lsb), s.nl.map(|x| x as f64 * in_lsb));
+        let (got, nl_in) = (
+            out[0].map(|x| x as f64 * lsb),
+            s.nl.map(|x| x as f64 * in_lsb),
+        );
         if method == Method::Recurrence {
             assert_eq!(got, nl_in, "recurrence: len 1 is Nl");
         } else {
             // nlerp normalises every pixel, pixel 0 too
-            assert!((0..3).all(|c| (got[c] - nl_in[c]).abs() < 1e-4), "nlerp: len 1");
+            assert!(
+                (0..3).all(|c| (got[c] - nl_in[c]).abs() < 1e-4),
+                "nlerp: len 1"
+            );
         }
         for psi in [10.0f64, 90.0, 150.0] {
             let (nl, np) = pair(psi.to_radians(), 0.2);
@@ -137,7 +151,10 @@ fn edge_cases_emit_the_end_normals() {
             let mut out = Vec::new();
             dp.run_span(&s, &mut out);
             for c in 0..3 {
-                assert!((out[1][c] as f64 * lsb - np[c]).abs() < 1e-4, "{method} len 2 ψ {psi}: pixel 1 is Np");
+                assert!(
+                    (out[1][c] as f64 * lsb - np[c]).abs() < 1e-4,
+                    "{method} len 2 ψ {psi}: pixel 1 is Np"
+                );
             }
         }
     }
@@ -165,7 +182,11 @@ fn narrow_method_registers_overflow_and_are_counted() {
         let mut c = cfg(method, 14, 256);
         c.formats.set(reg, fmt.parse().unwrap());
         let dp = Datapath::new(c).unwrap();
-        let (nl2, np2) = if reg == RegId::Isin { pair(2f64.to_radians(), 0.1) } else { (nl, np) };
+        let (nl2, np2) = if reg == RegId::Isin {
+            pair(2f64.to_radians(), 0.1)
+        } else {
+            (nl, np)
+        };
         let s = dp.span_from_f64(nl2, np2, 40).unwrap();
         let mut out = Vec::new();
         let o = dp.run_span(&s, &mut out);
@@ -176,7 +197,12 @@ fn narrow_method_registers_overflow_and_are_counted() {
             base.run_span(&s, &mut want);
             assert_ne!(out, want, "{method} {fmt} {}", reg.name());
         } else {
-            assert!(o.count(reg) > 0, "{method}: {} {fmt} overflows: {}", reg.name(), o.summary());
+            assert!(
+                o.count(reg) > 0,
+                "{method}: {} {fmt} overflows: {}",
+                reg.name(),
+                o.summary()
+            );
         }
     }
 }

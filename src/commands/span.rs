@@ -36,9 +36,10 @@ pub fn run(a: SpanArgs) -> anyhow::Result<()> {
     let dp = Datapath::new(cfg).map_err(|e| anyhow!("design point: {e}"))?;
     let rep = run_one(&dp, &span.span)?;
     let summary = format!(
-        "setup latency {} clocks; max err_vec {} (float quadratic, nothing quantized: {}); overflows: {}{}",
+        "setup latency {} clocks; max err_vec {} (float {}, nothing quantized: {}); overflows: {}{}",
         dp.setup_latency(),
         rep.max_err_vec,
+        dp.config().method,
         rep.floor_max_err_vec,
         rep.overflow_summary(),
         rep.degenerate_summary()

@@ -44,6 +44,10 @@ pub struct SweepArgs {
     /// Axis: one register's width or fraction bits, REG.width=A..=B or REG.frac=A..=B (repeatable).
     #[arg(long, value_name = "REG.FIELD=RANGE")]
     pub vary: Vec<String>,
+    /// Axis: datapath methods, a comma list (quadratic, nlerp, recurrence); --h and --iter
+    /// apply to the quadratic's points.
+    #[arg(long, value_name = "LIST")]
+    pub method: Option<String>,
     /// Axis: h methods, a comma list (exact, cheb2, cheb3; poly:c0,c1,.. lists separate with ;).
     #[arg(long = "h", value_name = "LIST")]
     pub h: Option<String>,
@@ -118,6 +122,7 @@ impl SweepArgs {
             && self.guard_w.is_none()
             && self.guard_d.is_none()
             && self.vary.is_empty()
+            && self.method.is_none()
             && self.h.is_none()
             && self.iter.is_none()
             && self.rounding.is_none()
@@ -156,6 +161,9 @@ impl SweepArgs {
             .collect();
         if let Some((reg, field)) = first_repeat(&keys) {
             bail!("--vary {reg}.{field} is given twice: give one range per register field");
+        }
+        if let Some(m) = &self.method {
+            axes.method = parse_name_list("--method", m)?;
         }
         if let Some(h) = &h {
             axes.h = parse_name_list::<HMethod>("--h", h)?;
@@ -198,6 +206,7 @@ impl SweepArgs {
             for v in &self.vary {
                 flag("vary", &Some(v.clone()));
             }
+            flag("method", &self.method);
             flag("h", &h);
             flag("iter", &self.iter);
             flag("rounding", &self.rounding);

@@ -1,7 +1,7 @@
 //! Checking a golden set: re-run the model on the set's own input words and compare every
 //! output word, bit for bit.
 
-use super::files::{Manifest, Signal, MANIFEST, SIGNALS, VERSION};
+use super::files::{signals, Manifest, Signal, MANIFEST, VERSION};
 use super::spans::golden_spans;
 use super::write::sha256_hex;
 use crate::workload::args::WorkloadArgs;
@@ -144,9 +144,10 @@ pub fn check(dir: &Path) -> anyhow::Result<CheckReport> {
     let dp = Datapath::new(m.design.clone())
         .map_err(|e| anyhow!("{}: design point: {e}", dir.display()))?;
     let cfg = dp.config();
+    let sigs = signals(cfg.method);
     let mut report = CheckReport::default();
     let mut data = Vec::new();
-    for (name, sig) in SIGNALS.iter() {
+    for (name, sig) in sigs.iter() {
         let entry = m
             .files
             .iter()
@@ -200,8 +201,7 @@ pub fn check(dir: &Path) -> anyhow::Result<CheckReport> {
         }
         data.push(words);
     }
-    let find =
-        |f: fn(&Signal) -> bool| &data[SIGNALS.iter().position(|(_, x)| f(x)).expect("listed")];
+    let find = |f: fn(&Signal) -> bool| &data[sigs.iter().position(|(_, x)| f(x)).expect("listed")];
     let nl = find(|s| matches!(s, Signal::Input { end: 0, .. }));
     let np = find(|s| matches!(s, Signal::Input { end: 1, .. }));
     let len = find(|s| *s == Signal::Len);
@@ -249,7 +249,7 @@ pub fn check(dir: &Path) -> anyhow::Result<CheckReport> {
                 m.pixels
             );
         }
-        for (k, (name, sig)) in SIGNALS.iter().enumerate() {
+        for (k, (name, sig)) in sigs.iter().enumerate() {
             let fmt = sig.format(cfg);
             let (first_word, pixel0) = match sig {
                 Signal::Input { .. } | Signal::Len => continue,

@@ -1,11 +1,10 @@
 //! The layout of a golden set: its manifest and its hex files.
 
 use rtl_model::config::registers::{in_listing_order, Golden};
-use rtl_model::config::{DatapathConfig, RegId};
+use rtl_model::config::{DatapathConfig, Method, RegId};
 use rtl_model::datapath::{SetupRegs, SpanInput, Vec3Raw};
 use rtl_model::fixed_point::Format;
 use serde::{Deserialize, Serialize};
-use std::sync::LazyLock;
 
 pub const MANIFEST: &str = "manifest.toml";
 pub const VERSION: u32 = 2;
@@ -23,11 +22,13 @@ pub enum Signal {
     Pixels(RegId),
 }
 
-/// Every file of a set, in manifest order: the inputs, len, the setup registers (in the
-/// table's listing order), then the per-pixel outputs.
-pub static SIGNALS: LazyLock<Vec<(&'static str, Signal)>> = LazyLock::new(|| {
+/// Every file of a set of a design point of `method`, in manifest order: the inputs, len,
+/// the setup registers (in the table's listing order), then the per-pixel outputs. A register
+/// of another method's datapath has no file.
+pub fn signals(method: Method) -> Vec<(&'static str, Signal)> {
     let mut v = Vec::new();
-    for r in in_listing_order() {
+    let ours = || in_listing_order().filter(move |r| r.uses.in_method(method));
+    for r in ours() {
         if let Golden::Inputs(ends) = r.golden {
             for (end, (file, _)) in ends.into_iter().enumerate() {
                 v.push((file, Signal::Input { reg: r.id, end }));
@@ -35,18 +36,18 @@ pub static SIGNALS: LazyLock<Vec<(&'static str, Signal)>> = LazyLock::new(|| {
         }
     }
     v.push(("len.hex", Signal::Len));
-    for r in in_listing_order() {
+    for r in ours() {
         if let Golden::Setup { file, .. } = r.golden {
             v.push((file, Signal::Setup(r.id)));
         }
     }
-    for r in in_listing_order() {
+    for r in ours() {
         if let Golden::Pixels(file) = r.golden {
             v.push((file, Signal::Pixels(r.id)));
         }
     }
     v
-});
+}
 
 impl Signal {
     /// The format of the words (`len` is an unsigned integer wide enough for max_len).

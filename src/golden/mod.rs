@@ -14,7 +14,7 @@ mod timing;
 mod write;
 
 pub use check::{check, read_manifest, CheckReport, Mismatch};
-pub use files::{FileEntry, Manifest, Signal, SIGNALS};
+pub use files::{signals, FileEntry, Manifest, Signal};
 pub use rom::Rom;
 pub use spans::golden_spans;
 pub use timing::{design_sha256, flag_word, run_timing, Timing, TIMING_FILES};

@@ -1,6 +1,6 @@
 //! Writing a golden set.
 
-use super::files::{FileEntry, Manifest, MANIFEST, SIGNALS, VERSION};
+use super::files::{signals, FileEntry, Manifest, MANIFEST, VERSION};
 use super::spans::golden_spans;
 use crate::output::file::{create_dir_all, write_file};
 use anyhow::anyhow;
@@ -51,19 +51,20 @@ pub fn write_set_as(
         .map(|s| dp.span_from_f64(s.nl, s.np, s.len.into()))
         .collect::<Result<Vec<_>, _>>()
         .map_err(|e| anyhow!("golden span: {e}"))?;
-    let mut words: Vec<Vec<i128>> = vec![Vec::new(); SIGNALS.len()];
+    let sigs = signals(cfg.method);
+    let mut words: Vec<Vec<i128>> = vec![Vec::new(); sigs.len()];
     let mut out = Vec::new();
     for s in &inputs {
         let setup = dp.run_setup(s, 0);
         out.clear();
         dp.run_span(s, &mut out);
-        for (k, (_, sig)) in SIGNALS.iter().enumerate() {
+        for (k, (_, sig)) in sigs.iter().enumerate() {
             words[k].extend(sig.words(s, &setup, &out));
         }
     }
     create_dir_all(dir, flag)?;
     let mut files = Vec::new();
-    for (k, (name, sig)) in SIGNALS.iter().enumerate() {
+    for (k, (name, sig)) in sigs.iter().enumerate() {
         let fmt = sig.format(cfg);
         let text = hex_lines(&words[k], fmt);
         write_file(&dir.join(name), flag, text.as_bytes())?;

@@ -8,7 +8,7 @@
 
 use super::shade::Shader;
 use crate::mesh::raster::Raster;
-use crate::reference::{slerp, Coefficients};
+use crate::reference::{slerp, FloatMethod};
 use crate::workload::t_of;
 use anyhow::anyhow;
 use rayon::prelude::*;
@@ -163,7 +163,7 @@ pub fn render_frame(dp: &Datapath, raster: &Raster, shader: &Shader) -> anyhow::
                 st.in_overflows += input.in_overflows as u64;
                 st.spans_run += 1;
                 st.pixels_run += s.len as u64;
-                Coefficients::new(s.nl, s.np, &cfg.h).pixels(cfg.iter, s.len as usize, &mut floor);
+                FloatMethod::of(cfg).pixels(s.nl, s.np, s.len as usize, &mut floor);
                 let mut i = 0u32;
                 let ovf = dp.run_span_with(&input, |raw| {
                     if mine[i as usize] == tag {

@@ -1,7 +1,7 @@
 //! Sweep axes and the design points they span (their cartesian product).
 
 use anyhow::{anyhow, bail};
-use rtl_model::config::{DatapathConfig, Formats, HMethod, IterMethod, RegId};
+use rtl_model::config::{DatapathConfig, Formats, HMethod, IterMethod, Method, RegId};
 use rtl_model::fixed_point::{OverflowMode, Rounding};
 use std::str::FromStr;
 
@@ -145,6 +145,8 @@ pub struct Axes {
     pub guard_w: Vec<u32>,
     pub guard_d: Vec<u32>,
     pub vary: Vec<Vary>,
+    /// The datapath; h and iter apply to the quadratic's points alone.
+    pub method: Vec<Method>,
     pub h: Vec<HMethod>,
     pub iter: Vec<IterMethod>,
     pub rounding: Vec<Rounding>,
@@ -170,7 +172,10 @@ fn opts<T: Clone>(v: &[T]) -> Vec<Option<T>> {
 
 impl Axes {
     /// The design points: base, then --frac (with the guards), then --fmt overrides, then
-    /// --vary values, then the categorical axes; in cartesian order with the last axis fastest.
+    /// --vary values, then the categorical axes (method, h, iter, rounding, overflow); in
+    /// cartesian order with the last axis fastest. A point of a method other than the quadratic
+    /// is listed once, not once per h and iteration (which it does not use); points are
+    /// numbered in the order listed.
     pub fn points(
         &self,
         base: &DatapathConfig,
@@ -180,13 +185,14 @@ impl Axes {
         let gws = opts(&self.guard_w);
         let gds = opts(&self.guard_d);
         let varies: Vec<Vec<Option<i32>>> = self.vary.iter().map(|v| opts(&v.values)).collect();
+        let methods = opts(&self.method);
         let hs = opts(&self.h);
         let iters = opts(&self.iter);
         let rnds = opts(&self.rounding);
         let ovfs = opts(&self.overflow);
         let mut radix = vec![fracs.len(), gws.len(), gds.len()];
         radix.extend(varies.iter().map(|v| v.len()));
-        radix.extend([hs.len(), iters.len(), rnds.len(), ovfs.len()]);
+        radix.extend([methods.len(), hs.len(), iters.len(), rnds.len(), ovfs.len()]);
         let total: usize = radix.iter().product();
         if total > 100_000 {
             bail!("the sweep has {total} design points; at most 100000 (narrow the axes)");
@@ -236,26 +242,38 @@ impl Axes {
                 }
             }
             let c = 3 + self.vary.len();
-            if let Some(h) = &hs[digits[c]] {
-                cfg.h = h.clone();
-                label.push(format!("h={h}"));
+            if let Some(m) = methods[digits[c]] {
+                cfg.method = m;
+                label.push(format!("method={m}"));
             }
-            if let Some(i) = iters[digits[c + 1]] {
-                cfg.iter = i;
-                label.push(format!("iter={i}"));
+            if cfg.method != Method::Quadratic && (digits[c + 1] > 0 || digits[c + 2] > 0) {
+                // h and iter are the quadratic's: another method's point is listed once
+                continue;
             }
-            if let Some(r) = rnds[digits[c + 2]] {
+            if let Some(h) = &hs[digits[c + 1]] {
+                if cfg.method == Method::Quadratic {
+                    cfg.h = h.clone();
+                    label.push(format!("h={h}"));
+                }
+            }
+            if let Some(i) = iters[digits[c + 2]] {
+                if cfg.method == Method::Quadratic {
+                    cfg.iter = i;
+                    label.push(format!("iter={i}"));
+                }
+            }
+            if let Some(r) = rnds[digits[c + 3]] {
                 cfg.rounding = r;
                 label.push(format!("rounding={r}"));
             }
-            if let Some(o) = ovfs[digits[c + 3]] {
+            if let Some(o) = ovfs[digits[c + 4]] {
                 cfg.overflow = o;
                 label.push(format!("overflow={o}"));
             }
             cfg.validate()
                 .map_err(|e| anyhow!("design point {} ({}): {e}", index, label.join(" ")))?;
             out.push(Point {
-                index,
+                index: out.len(),
                 label: if label.is_empty() {
                     "base".into()
                 } else {
@@ -312,5 +330,31 @@ mod tests {
         assert_eq!(pts[0].label, "frac=10 W.frac=20 h=exact");
         assert_eq!(pts[7].label, "frac=11 W.frac=21 h=cheb2");
         assert_eq!(pts[3].cfg.formats[RegId::W].frac(), 21);
+    }
+
+    #[test]
+    fn other_methods_are_listed_once_whatever_the_h_axis() {
+        let axes = Axes {
+            frac: vec![10],
+            method: Method::ALL.to_vec(),
+            h: vec![HMethod::Exact, HMethod::Cheb2],
+            iter: IterMethod::ALL.to_vec(),
+            ..Axes::default()
+        };
+        let pts = axes.points(&DatapathConfig::default(), &[]).unwrap();
+        let labels: Vec<&str> = pts.iter().map(|p| p.label.as_str()).collect();
+        assert_eq!(
+            labels,
+            [
+                "frac=10 method=quadratic h=exact iter=fdiff",
+                "frac=10 method=quadratic h=exact iter=horner",
+                "frac=10 method=quadratic h=cheb2 iter=fdiff",
+                "frac=10 method=quadratic h=cheb2 iter=horner",
+                "frac=10 method=nlerp",
+                "frac=10 method=recurrence",
+            ]
+        );
+        assert!(pts.iter().enumerate().all(|(i, p)| p.index == i));
+        assert_eq!(pts[5].cfg.method, Method::Recurrence);
     }
 }

@@ -159,6 +159,10 @@ pub fn bound_err_vec(
     max_angle_deg: f64,
     max_len: u32,
 ) -> f64 {
+    if cfg.method != rtl_model::config::Method::Quadratic {
+        // the analysis follows the quadratic's operations; the other methods have none (yet)
+        return f64::INFINITY;
+    }
     let (ranges, worst) = analyse(cfg, env, max_angle_deg, max_len);
     if !worst.is_finite() || !ranges.all_fit(&cfg.formats) {
         return f64::INFINITY;

@@ -15,9 +15,10 @@ use super::axes::Point;
 use super::bound::{bound_err_vec, FloatEnvelope};
 use super::evaluate::{chunks, Chunk, Evaluator, Stats};
 use super::row::PointResult;
+use crate::reference::FloatMethod;
 use anyhow::anyhow;
 use rayon::prelude::*;
-use rtl_model::config::{HMethod, IterMethod};
+use rtl_model::config::HMethod;
 use rtl_model::Datapath;
 
 /// Spans per chunk by default.
@@ -62,11 +63,11 @@ pub fn run(
     on_progress: &(dyn Fn(u64) + Sync),
     on_block: &mut dyn FnMut(Vec<PointResult>) -> anyhow::Result<()>,
 ) -> anyhow::Result<()> {
-    // The float algorithm (the floor) depends only on (h, iter), the envelope only on h: each
+    // The float algorithm (the floor) depends only on the method (and the quadratic's h and
+    // iteration), the envelope only on h: each
     // computed once, the floors in the first block's pass.
-    let keys: Vec<(HMethod, IterMethod)> =
-        distinct(points.iter().map(|p| (p.cfg.h.clone(), p.cfg.iter)));
-    let hs: Vec<HMethod> = distinct(keys.iter().map(|(h, _)| h.clone()));
+    let keys: Vec<FloatMethod> = distinct(points.iter().map(|p| FloatMethod::of(&p.cfg)));
+    let hs: Vec<HMethod> = distinct(points.iter().map(|p| p.cfg.h.clone()));
     let max_angle = w.max_angle_deg();
     let max_len = w.max_len();
     let envs: Vec<FloatEnvelope> = hs
@@ -98,13 +99,10 @@ pub fn run(
             })
             .collect::<anyhow::Result<_>>()?;
         if b == 0 {
-            evals.extend(keys.iter().map(|(h, iter)| {
-                let e = Evaluator::Float {
-                    h: h.clone(),
-                    iter: *iter,
-                };
-                (e, Accum::default())
-            }));
+            evals.extend(
+                keys.iter()
+                    .map(|m| (Evaluator::Float(m.clone()), Accum::default())),
+            );
         }
         let mut pass = |c: &Chunk, evals: &mut Vec<(Evaluator, Accum)>| {
             evals
@@ -143,7 +141,7 @@ pub fn run(
             .iter()
             .zip(&evals)
             .map(|(p, (_, acc))| {
-                let key = (p.cfg.h.clone(), p.cfg.iter);
+                let key = FloatMethod::of(&p.cfg);
                 let floor = &floors[keys.iter().position(|k| *k == key).expect("key listed")];
                 let env = &envs[hs.iter().position(|h| *h == p.cfg.h).expect("h listed")];
                 PointResult {

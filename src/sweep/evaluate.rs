@@ -5,7 +5,7 @@
 pub use super::accum::Stats;
 use super::accum::{Accum, GroupAccum, GROUP};
 use crate::metrics::PixelError;
-use crate::reference::{slerp, Coefficients, V3};
+use crate::reference::{slerp, FloatMethod, V3};
 use crate::workload::{t_of, SpanF64, Workload};
 use rayon::prelude::*;
 use rtl_model::config::{HMethod, IterMethod, RegId};
@@ -69,7 +69,7 @@ pub fn chunks(w: &dyn Workload, chunk_spans: usize) -> impl Iterator<Item = Chun
 /// What runs over the spans: a design point, or the float algorithm (the error floor).
 pub enum Evaluator {
     Point(Box<Datapath>),
-    Float { h: HMethod, iter: IterMethod },
+    Float(FloatMethod),
 }
 
 impl Evaluator {
@@ -88,9 +88,7 @@ impl Evaluator {
                     let o = dp.run_span_with(&input, |raw| out.push(raw.map(|r| r as f64 * lsb)));
                     acc.overflow.merge(&o);
                 }
-                Evaluator::Float { h, iter } => {
-                    Coefficients::new(s.nl, s.np, h).pixels(*iter, s.len as usize, out)
-                }
+                Evaluator::Float(m) => m.pixels(s.nl, s.np, s.len as usize, out),
             }
             for (i, n) in out.iter().enumerate() {
                 acc.zero_n += (*n == [0.0; 3]) as u64;
@@ -146,7 +144,8 @@ pub fn evaluate(dp: &Datapath, w: &Prepared) -> Stats {
 
 /// The float algorithm's statistics (same h and iteration, nothing quantized): the error floor.
 pub fn evaluate_float(h: &HMethod, iter: IterMethod, w: &Prepared) -> Stats {
-    over_workload(&Evaluator::Float { h: h.clone(), iter }, w)
+    let m = FloatMethod::Quadratic { h: h.clone(), iter };
+    over_workload(&Evaluator::Float(m), w)
 }
 
 fn over_workload(e: &Evaluator, w: &Prepared) -> Stats {

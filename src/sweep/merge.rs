@@ -359,6 +359,7 @@ impl Merged {
                 config: text("config")?,
                 label: text("label")?,
                 formats,
+                method: text("method")?,
                 h: text("h")?,
                 iter: text("iter")?,
                 rounding: text("rounding")?,

@@ -26,6 +26,8 @@ pub struct SweepRow {
     pub label: String,
     /// Every register's format: the `fmt_<register>` columns.
     pub formats: Formats,
+    /// The datapath method (quadratic, nlerp, recurrence); h and iter are the quadratic's.
+    pub method: String,
     pub h: String,
     pub iter: String,
     pub rounding: String,
@@ -59,12 +61,13 @@ pub struct SweepRow {
 /// The columns in order. Written out (not derived) so that the `fmt_` columns are the table's.
 impl Serialize for SweepRow {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let mut st = s.serialize_struct("SweepRow", 24 + NREG)?;
+        let mut st = s.serialize_struct("SweepRow", 25 + NREG)?;
         st.serialize_field("config", &self.config)?;
         st.serialize_field("label", &self.label)?;
         for reg in in_csv_order() {
             st.serialize_field(reg.column, &self.formats[reg.id].to_string())?;
         }
+        st.serialize_field("method", &self.method)?;
         st.serialize_field("h", &self.h)?;
         st.serialize_field("iter", &self.iter)?;
         st.serialize_field("rounding", &self.rounding)?;
@@ -129,6 +132,7 @@ pub fn rows(results: &[PointResult], target: Option<Target>) -> Vec<SweepRow> {
                 config: format!("dp{:03}", r.point.index),
                 label: r.point.label.clone(),
                 formats: c.formats,
+                method: c.method.to_string(),
                 h: c.h.to_string(),
                 iter: c.iter.to_string(),
                 rounding: c.rounding.to_string(),

@@ -1,7 +1,7 @@
 //! The trace's signal list: which register each VCD variable shows, its scope, and its format.
 //! It iterates the register table: every register with a trace group, in listing order.
 
-use rtl_model::config::registers::{in_listing_order, Bank, TraceGroup};
+use rtl_model::config::registers::{in_listing_order, Bank, Register, TraceGroup};
 use rtl_model::config::RegId;
 use rtl_model::datapath::Regs;
 use rtl_model::fixed_point::Format;
@@ -38,12 +38,15 @@ impl RegSignal {
     }
 }
 
-/// Every traced register, by trace group (setup: r, h, dt, S; coefficients: the shadow
-/// bank's G, P, Q; difference engine: W, D; output: N), each group in listing order.
+/// Every traced register of the design point's method, by trace group (quadratic — setup: r,
+/// h, dt, S; coefficients: the shadow bank's G, P, Q; difference engine: W, D; output: N),
+/// each group in listing order.
 pub fn register_signals(dp: &Datapath) -> Vec<RegSignal> {
     let mut v = Vec::new();
+    let method = dp.config().method;
     for group in TraceGroup::ALL {
-        for r in in_listing_order().filter(|r| r.trace == Some(group)) {
+        let ours = |r: &&Register| r.trace == Some(group) && r.uses.in_method(method);
+        for r in in_listing_order().filter(ours) {
             for (component, name) in r.component_names(r.name).into_iter().enumerate() {
                 v.push(RegSignal {
                     group,

@@ -27,15 +27,30 @@ fn list(cfg: &DatapathConfig) -> Vec<(&'static str, &'static str, &'static str, 
             let sq = put("lsq", "pixel", "L.c² (each component)", l.times(l));
             let two = put("ls2", "pixel", "L.x² + L.y²", sq.plus(sq));
             put("me", "pixel", "|L|² (m exact)", two.plus(sq));
-            put("nye", "pixel", "L·ny (N exact)", l.times(sz(cfg, RegId::Ny)));
+            put(
+                "nye",
+                "pixel",
+                "L·ny (N exact)",
+                l.times(sz(cfg, RegId::Ny)),
+            );
         }
         super::Method::Recurrence => {
             let prod = put("rp", "prep", "Nl.c·Np.c (each component)", inp.times(inp));
             let two = put("rs2", "prep", "Nl.x·Np.x + Nl.y·Np.y", prod.plus(prod));
-            put("rs3", "prep", "r exact: the whole dot product", two.plus(prod));
+            put(
+                "rs3",
+                "prep",
+                "r exact: the whole dot product",
+                two.plus(prod),
+            );
             let r = sz(cfg, RegId::R);
             let rr = put("rr", "sin2", "r·r", r.times(r));
-            put("s2e", "sin2", "1 - r·r (sin2 exact)", Sized::constant(1, 0).plus(rr));
+            put(
+                "s2e",
+                "sin2",
+                "1 - r·r (sin2 exact)",
+                Sized::constant(1, 0).plus(rr),
+            );
             let rn = put("rnl", "sin2", "r·Nl", r.times(inp));
             put("ve", "sin2", "Np - r·Nl (V exact)", inp.plus(rn));
             put(
@@ -47,8 +62,18 @@ fn list(cfg: &DatapathConfig) -> Vec<(&'static str, &'static str, &'static str, 
             let (cx, cy, cz) = (sz(cfg, RegId::Cx), sz(cfg, RegId::Cy), sz(cfg, RegId::Cz));
             let n = super::super::datapath::cordic_iters(cfg) as i32;
             // y·2^-i has i more fraction bits; the widest is the last iteration's
-            put("cxe", "cordic", "x ± y·2^-i", cx.plus(cy.scale_pow2(-(n - 1))));
-            put("cye", "cordic", "y ± x·2^-i", cy.plus(cx.scale_pow2(-(n - 1))));
+            put(
+                "cxe",
+                "cordic",
+                "x ± y·2^-i",
+                cx.plus(cy.scale_pow2(-(n - 1))),
+            );
+            put(
+                "cye",
+                "cordic",
+                "y ± x·2^-i",
+                cy.plus(cx.scale_pow2(-(n - 1))),
+            );
             put("cze", "cordic", "z ± atan(2^-i)", cz.plus(cz));
             put("the", "th", "z·dt (th exact)", cz.times(dt));
             put(
@@ -58,7 +83,12 @@ fn list(cfg: &DatapathConfig) -> Vec<(&'static str, &'static str, &'static str, 
                 sz(cfg, RegId::Sin).times(sz(cfg, RegId::Isin)),
             );
             let cn = put("cnl", "N1", "cos·Nl", sz(cfg, RegId::Cos).times(inp));
-            let kv = put("kv", "N1", "k·V", sz(cfg, RegId::Ratio).times(sz(cfg, RegId::VecV)));
+            let kv = put(
+                "kv",
+                "N1",
+                "k·V",
+                sz(cfg, RegId::Ratio).times(sz(cfg, RegId::VecV)),
+            );
             put("n1e", "N1", "cos·Nl + k·V (N1 exact)", cn.plus(kv));
             let rn = sz(cfg, RegId::Rn);
             let cr = put(

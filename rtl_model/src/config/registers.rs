@@ -96,9 +96,7 @@ impl Uses {
     pub fn by(self, cfg: &DatapathConfig) -> bool {
         match self {
             Uses::Always => true,
-            Uses::PolynomialH => {
-                cfg.method == Method::Quadratic && cfg.h.coefficients().is_some()
-            }
+            Uses::PolynomialH => cfg.method == Method::Quadratic && cfg.h.coefficients().is_some(),
             Uses::Iter(m) => cfg.method == Method::Quadratic && m == cfg.iter,
             Uses::Methods(ms) => ms.contains(&cfg.method),
         }

@@ -143,7 +143,10 @@ impl Datapath {
                 let e = sub(Exact::new(1, 0), mul(r, r));
                 s.rec.sin2 = self.q(RegId::Sin2, e, &mut s.ovf, cycle);
                 for c in 0..3 {
-                    let e = sub(self.ex(RegId::In, s.np[c]), mul(r, self.ex(RegId::In, s.nl[c])));
+                    let e = sub(
+                        self.ex(RegId::In, s.np[c]),
+                        mul(r, self.ex(RegId::In, s.nl[c])),
+                    );
                     s.rec.v[c] = self.q(RegId::VecV, e, &mut s.ovf, cycle);
                 }
             }
@@ -215,7 +218,10 @@ impl Datapath {
                 s.rec.k = self.q(RegId::Ratio, e, &mut s.ovf, cycle);
             }
             SetupStep::RecN1 => {
-                let (cos, k) = (self.ex(RegId::Cos, s.rec.cos), self.ex(RegId::Ratio, s.rec.k));
+                let (cos, k) = (
+                    self.ex(RegId::Cos, s.rec.cos),
+                    self.ex(RegId::Ratio, s.rec.k),
+                );
                 for c in 0..3 {
                     let e = add(
                         mul(cos, self.ex(RegId::In, s.nl[c])),
@@ -251,7 +257,12 @@ impl Datapath {
     pub(super) fn recurrence_load(&self, it: &mut IterRegs, s: &SetupRegs, cycle: u32) {
         for c in 0..3 {
             it.ra[c] = self.q(RegId::Rn, self.ex(RegId::In, s.nl[c]), &mut it.ovf, cycle);
-            it.rb[c] = self.q(RegId::Rn, self.ex(RegId::N1, s.rec.n1[c]), &mut it.ovf, cycle);
+            it.rb[c] = self.q(
+                RegId::Rn,
+                self.ex(RegId::N1, s.rec.n1[c]),
+                &mut it.ovf,
+                cycle,
+            );
             it.n[c] = self.q(RegId::N, self.ex(RegId::Rn, it.ra[c]), &mut it.ovf, cycle);
         }
     }

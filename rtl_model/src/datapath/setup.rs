@@ -10,9 +10,7 @@ impl Datapath {
         let cycle = k as u32 + 1;
         match self.schedule()[k] {
             SetupStep::Prep => self.prep(s, cycle),
-            step @ (SetupStep::NlerpDt | SetupStep::NlerpDelta) => {
-                self.nlerp_setup(step, s, cycle)
-            }
+            step @ (SetupStep::NlerpDt | SetupStep::NlerpDelta) => self.nlerp_setup(step, s, cycle),
             step @ (SetupStep::RecPrep
             | SetupStep::RecSin2
             | SetupStep::RecIsin
