@@ -143,6 +143,21 @@ fn golden_set_of(method: Method) {
         spanshade::golden::check(dir.path()).unwrap().passed(),
         "{method}"
     );
+    if method != Method::Quadratic {
+        return; // no RTL
+    }
+    // the RTL testbench (emitted from the table) reads every file of the set, and no other
+    let tb = rtl_model::back::testbench(&dp, &"0".repeat(64));
+    let read: Vec<String> = tb
+        .split("open_or_fail(\"")
+        .skip(1)
+        .map(|s| s.split('"').next().unwrap().to_string())
+        .collect();
+    assert_eq!(
+        set(read.clone()),
+        set(files),
+        "the testbench reads {read:?}"
+    );
 }
 
 #[test]

@@ -19,7 +19,7 @@ pub use iter_method::{IterMethod, UnknownIterMethod};
 pub use method::{Method, UnknownMethod};
 pub use reg::UnknownRegister;
 pub use registers::{RegId, Register, NREG, REGISTERS};
-pub use widths::{intermediates, Intermediate, Sized, RTL_MAX_WIDTH};
+pub use widths::{intermediates, roms, Intermediate, Op, Rom, Sized, RTL_MAX_WIDTH};
 
 use crate::fixed_point::{FormatError, OverflowMode, Rounding};
 use serde::{Deserialize, Serialize};

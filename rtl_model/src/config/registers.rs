@@ -14,6 +14,10 @@
 //!
 //! Nothing else: `Formats` gets a slot and a TOML key, `--fmt`/`--vary` accept its name, the
 //! sweep gets its `fmt_` column, and golden sets, traces and `span` show it as its row says.
+//! The RTL (`back/`) declares and resets it in the banks its [`Rtl`] field names (`s_<name>`
+//! in the setup stage's bank, `it_<name>` in the iteration stage's), makes it a port if it is
+//! one, and its testbench reads and compares the golden file of the row; the Verilog that
+//! computes it is, like the model's, its arithmetic (`back/verilog.rs`, one arm per step).
 //! `tests/register_table.rs` holds every consumer's list against this table, so a consumer that
 //! misses a register fails there.
 //!
@@ -241,6 +245,75 @@ pub enum Golden {
     Pixels(&'static str),
 }
 
+/// Which way a register is a port of the RTL (`rtl_model::back`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Port {
+    None,
+    /// Input ports `<name>_<axis>` (one per [`Rtl::setup`] name), latched into `s_<name>`.
+    Input,
+    /// Output ports `<name>_<axis>`, driven by the iteration stage's `it_<name>`.
+    Output,
+}
+
+/// A register's place in one bank of the RTL: its Verilog names there (a register holding
+/// two values, like the input's Nl and Np, has two) and its position in that bank's
+/// declarations (gaps of 10, like [`Register::listing`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct RtlSlot {
+    pub names: &'static [&'static str],
+    pub at: u16,
+    /// The design points whose RTL has it in this bank.
+    pub when: Uses,
+}
+
+/// How the RTL (`rtl_model::back`) holds a register. The emitter declares, resets and
+/// records the registers of each bank from these rows; the arithmetic that computes them is
+/// the emitter's own, as it is the datapath's.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Rtl {
+    /// In the setup stage's bank, which is also the shadow bank: `s_<name>`.
+    pub setup: Option<RtlSlot>,
+    /// In the iteration stage: `it_<name>`.
+    pub iteration: Option<RtlSlot>,
+    pub port: Port,
+}
+
+impl Rtl {
+    /// Not a register of the RTL: a ROM constant or a wire.
+    pub const NONE: Rtl = Rtl {
+        setup: None,
+        iteration: None,
+        port: Port::None,
+    };
+}
+
+/// An [`RtlSlot`] every design point has.
+const fn at(at: u16, names: &'static [&'static str]) -> Option<RtlSlot> {
+    Some(RtlSlot {
+        names,
+        at,
+        when: Uses::Always,
+    })
+}
+
+/// An [`RtlSlot`] of the design points with iteration method `m` only.
+const fn at_iter(at: u16, names: &'static [&'static str], m: IterMethod) -> Option<RtlSlot> {
+    Some(RtlSlot {
+        names,
+        at,
+        when: Uses::Iter(m),
+    })
+}
+
+/// A register that is no port, in those banks.
+const fn banks(setup: Option<RtlSlot>, iteration: Option<RtlSlot>) -> Rtl {
+    Rtl {
+        setup,
+        iteration,
+        port: Port::None,
+    }
+}
+
 /// One register, as the table declares it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Register {
@@ -263,6 +336,8 @@ pub struct Register {
     pub listing: u16,
     /// Its position among the sweep's `fmt_` columns.
     pub csv: u16,
+    /// How the RTL holds it.
+    pub rtl: Rtl,
 }
 
 impl Register {
@@ -315,6 +390,7 @@ register_table! {
         frac: s(2, Guard::None),
         golden: Golden::Inputs([("nl.hex", "Nl"), ("np.hex", "Np")]),
         trace: None, listing: 0, csv: 60,
+        rtl: Rtl { setup: at(0, &["nl", "np"]), iteration: None, port: Port::Input },
     }
     /// r = Nl·Np.
     R "r" {
@@ -322,6 +398,7 @@ register_table! {
         frac: s(2, Guard::None),
         golden: Golden::Setup { file: "r.hex", name: "r" },
         trace: Some(TraceGroup::Setup), listing: 10, csv: 70,
+        rtl: banks(at(10, &["r"]), None),
     }
     /// h ≈ 1/sqrt(2(1 + r)) (signed: Horner's partial sums are negative).
     H "h" {
@@ -329,6 +406,7 @@ register_table! {
         frac: s(2, Guard::None),
         golden: Golden::Setup { file: "h.hex", name: "h" },
         trace: Some(TraceGroup::Setup), listing: 20, csv: 80,
+        rtl: banks(at(20, &["h"]), None),
     }
     /// The polynomial coefficients of h (a ROM).
     Coef "coef" {
@@ -336,6 +414,7 @@ register_table! {
         frac: s(1, Guard::None),
         golden: Golden::None,
         trace: None, listing: 45, csv: 90,
+        rtl: Rtl::NONE,
     }
     /// S = Nl + Np (3-vector).
     S "S" {
@@ -343,6 +422,7 @@ register_table! {
         frac: s(3, Guard::None),
         golden: Golden::None,
         trace: Some(TraceGroup::Setup), listing: 40, csv: 100,
+        rtl: banks(at(30, &["s"]), None),
     }
     /// The span's coefficient G (3-vector).
     G "G" {
@@ -350,6 +430,7 @@ register_table! {
         frac: s(3, Guard::None),
         golden: Golden::Setup { file: "g.hex", name: "G" },
         trace: Some(TraceGroup::Coefficients), listing: 50, csv: 30,
+        rtl: banks(at(50, &["g"]), at_iter(10, &["g"], IterMethod::Horner)),
     }
     /// The span's coefficient P (3-vector).
     P "P" {
@@ -357,6 +438,7 @@ register_table! {
         frac: s(3, Guard::None),
         golden: Golden::Setup { file: "p.hex", name: "P" },
         trace: Some(TraceGroup::Coefficients), listing: 60, csv: 40,
+        rtl: banks(at(60, &["p"]), at_iter(20, &["p"], IterMethod::Horner)),
     }
     /// The span's coefficient Q = Nl (3-vector).
     Q "Q" {
@@ -364,6 +446,7 @@ register_table! {
         frac: s(2, Guard::None),
         golden: Golden::Setup { file: "q.hex", name: "Q" },
         trace: Some(TraceGroup::Coefficients), listing: 70, csv: 50,
+        rtl: banks(at(70, &["q"]), at_iter(30, &["q"], IterMethod::Horner)),
     }
     /// Δt = 1/(len - 1) (from a reciprocal ROM).
     Dt "dt" {
@@ -371,6 +454,7 @@ register_table! {
         frac: FracRule { min_frac: MinFrac::StepOfLongestSpan, ..u(1) },
         golden: Golden::Setup { file: "dt.hex", name: "dt" },
         trace: Some(TraceGroup::Setup), listing: 30, csv: 110,
+        rtl: banks(at(40, &["dt"]), at_iter(40, &["dt"], IterMethod::Horner)),
     }
     /// The difference engine's first difference W (3-vector; W0 after setup).
     W "W" {
@@ -379,6 +463,7 @@ register_table! {
         frac: s(3, Guard::W),
         golden: Golden::Setup { file: "w0.hex", name: "W0" },
         trace: Some(TraceGroup::DifferenceEngine), listing: 80, csv: 10,
+        rtl: banks(at(80, &["w0"]), at_iter(50, &["w"], IterMethod::Fdiff)),
     }
     /// The difference engine's second difference D (3-vector, constant over a span).
     D "D" {
@@ -387,6 +472,7 @@ register_table! {
         frac: s(3, Guard::D),
         golden: Golden::Setup { file: "d.hex", name: "D" },
         trace: Some(TraceGroup::DifferenceEngine), listing: 90, csv: 20,
+        rtl: banks(at(90, &["d"]), at_iter(60, &["d"], IterMethod::Fdiff)),
     }
     /// The output N (3-vector; the accumulator of W, so it carries W's fraction bits).
     N "N" {
@@ -394,6 +480,7 @@ register_table! {
         frac: s(2, Guard::W),
         golden: Golden::Pixels("n.hex"),
         trace: Some(TraceGroup::Output), listing: 100, csv: 0,
+        rtl: Rtl { setup: None, iteration: at(70, &["n"]), port: Port::Output },
     }
     /// Horner iteration only: t = i·Δt.
     T "t" {
@@ -401,6 +488,7 @@ register_table! {
         frac: u(1),
         golden: Golden::None,
         trace: None, listing: 110, csv: 120,
+        rtl: Rtl::NONE,
     }
     /// Horner iteration only: A = G·t + P (3-vector).
     A "A" {
@@ -408,6 +496,7 @@ register_table! {
         frac: s(4, Guard::None),
         golden: Golden::None,
         trace: None, listing: 120, csv: 130,
+        rtl: Rtl::NONE,
     }
     /// Recurrence: 1 − r² = sin²ψ, the reciprocal square root's input (signed: a rounded r
     /// may exceed 1, and 1 − r² <= 0 takes the zero detect).
@@ -415,6 +504,7 @@ register_table! {
         role: Role::Setup, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
         frac: s(2, Guard::None),
         golden: Golden::Setup { file: "sin2.hex", name: "sin2" },
+        rtl: banks(at(300, &["sin2"]), None),
         trace: Some(TraceGroup::Setup), listing: 12, csv: 140,
     }
     /// Recurrence: V = Np − r·Nl (3-vector; sinψ times the unit vector U).
@@ -422,6 +512,7 @@ register_table! {
         role: Role::Setup, shape: Shape::Vector, uses: RECURRENCE, reset: 0,
         frac: s(2, Guard::W),
         golden: Golden::Setup { file: "v.hex", name: "V" },
+        rtl: banks(at(310, &["v"]), None),
         trace: Some(TraceGroup::Setup), listing: 13, csv: 150,
     }
     /// Recurrence: 1/sinψ = rsqrt(1 − r²) (0 where 1 − r² <= 0: no second direction).
@@ -429,6 +520,7 @@ register_table! {
         role: Role::Setup, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
         frac: u(12),
         golden: Golden::Setup { file: "isin.hex", name: "isin" },
+        rtl: banks(at(320, &["isin"]), None),
         trace: Some(TraceGroup::Setup), listing: 14, csv: 160,
     }
     /// Recurrence: sinψ = (1 − r²)·(1/sinψ), the CORDIC's y input.
@@ -436,6 +528,7 @@ register_table! {
         role: Role::Setup, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
         frac: FracRule { guard: Guard::W, ..u(1) },
         golden: Golden::Setup { file: "sinp.hex", name: "sinp" },
+        rtl: banks(at(330, &["sinp"]), None),
         trace: Some(TraceGroup::Setup), listing: 15, csv: 170,
     }
     /// Recurrence: the CORDIC's x (vectoring: from r; rotation: to cos θ).
@@ -443,6 +536,7 @@ register_table! {
         role: Role::Setup, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
         frac: s(2, Guard::D),
         golden: Golden::None,
+        rtl: banks(at(340, &["cx"]), None),
         trace: Some(TraceGroup::Setup), listing: 16, csv: 180,
     }
     /// Recurrence: the CORDIC's y (vectoring: from sinψ to 0; rotation: to sin θ).
@@ -450,6 +544,7 @@ register_table! {
         role: Role::Setup, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
         frac: s(2, Guard::D),
         golden: Golden::None,
+        rtl: banks(at(350, &["cy"]), None),
         trace: Some(TraceGroup::Setup), listing: 17, csv: 190,
     }
     /// Recurrence: the CORDIC's angle z (vectoring: to ψ; rotation: from θ to 0); its format
@@ -458,6 +553,7 @@ register_table! {
         role: Role::Setup, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
         frac: s(3, Guard::W),
         golden: Golden::None,
+        rtl: banks(at(360, &["cz"]), None),
         trace: Some(TraceGroup::Setup), listing: 18, csv: 200,
     }
     /// Recurrence: θ = ψ·dt, the angle between neighbouring pixels (signed: the CORDIC's ψ of
@@ -466,6 +562,7 @@ register_table! {
         role: Role::Setup, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
         frac: s(3, Guard::W),
         golden: Golden::Setup { file: "th.hex", name: "th" },
+        rtl: banks(at(370, &["th"]), None),
         trace: Some(TraceGroup::Setup), listing: 32, csv: 210,
     }
     /// Recurrence: c = cos θ, the recurrence's one multiplier (its error grows with k²).
@@ -473,6 +570,7 @@ register_table! {
         role: Role::Coefficient, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
         frac: s(2, Guard::D),
         golden: Golden::Setup { file: "cos.hex", name: "cos" },
+        rtl: banks(at(380, &["cos"]), at(300, &["cos"])),
         trace: Some(TraceGroup::Coefficients), listing: 33, csv: 220,
     }
     /// Recurrence: sin θ.
@@ -480,6 +578,7 @@ register_table! {
         role: Role::Setup, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
         frac: s(2, Guard::W),
         golden: Golden::Setup { file: "sin.hex", name: "sin" },
+        rtl: banks(at(390, &["sin"]), None),
         trace: Some(TraceGroup::Setup), listing: 34, csv: 230,
     }
     /// Recurrence: k = sin θ / sin ψ (bounded where 1/sinψ is not: V is sinψ·U).
@@ -487,6 +586,7 @@ register_table! {
         role: Role::Setup, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
         frac: s(2, Guard::W),
         golden: Golden::Setup { file: "k.hex", name: "k" },
+        rtl: banks(at(400, &["k"]), None),
         trace: Some(TraceGroup::Setup), listing: 35, csv: 240,
     }
     /// nlerp: Δ = (Np − Nl)·dt, L's step (3-vector).
@@ -494,6 +594,7 @@ register_table! {
         role: Role::Coefficient, shape: Shape::Vector, uses: NLERP, reset: 0,
         frac: s(3, Guard::W),
         golden: Golden::Setup { file: "dl.hex", name: "Dl" },
+        rtl: banks(at(410, &["dl"]), at(310, &["dl"])),
         trace: Some(TraceGroup::Coefficients), listing: 75, csv: 250,
     }
     /// Recurrence: pixel 1, c·Nl + k·V (3-vector).
@@ -501,6 +602,7 @@ register_table! {
         role: Role::Coefficient, shape: Shape::Vector, uses: RECURRENCE, reset: 0,
         frac: s(2, Guard::D),
         golden: Golden::Setup { file: "n1.hex", name: "N1" },
+        rtl: banks(at(420, &["n1"]), None),
         trace: Some(TraceGroup::Coefficients), listing: 76, csv: 260,
     }
     /// nlerp: L = lerp(Nl, Np, t), stepped by L += Δ (3-vector).
@@ -508,6 +610,7 @@ register_table! {
         role: Role::Iteration, shape: Shape::Vector, uses: NLERP, reset: 0,
         frac: s(2, Guard::W),
         golden: Golden::None,
+        rtl: banks(None, at(320, &["l"])),
         trace: Some(TraceGroup::DifferenceEngine), listing: 85, csv: 270,
     }
     /// Recurrence: the state, pixels k and k+1 (3-vectors); the trace shows pixel k+1's.
@@ -515,6 +618,7 @@ register_table! {
         role: Role::Iteration, shape: Shape::Vector, uses: RECURRENCE, reset: 0,
         frac: s(2, Guard::D),
         golden: Golden::None,
+        rtl: banks(None, at(330, &["ra", "rb"])),
         trace: Some(TraceGroup::DifferenceEngine), listing: 86, csv: 280,
     }
     /// nlerp: m = |L|², rounded, the reciprocal square root's input per pixel.
@@ -522,6 +626,7 @@ register_table! {
         role: Role::Wire, shape: Shape::Scalar, uses: NLERP, reset: 0,
         frac: FracRule { guard: Guard::W, ..u(1) },
         golden: Golden::None,
+        rtl: Rtl::NONE,
         trace: None, listing: 130, csv: 290,
     }
     /// nlerp: y = rsqrt(m) = 1/|L| per pixel.
@@ -529,6 +634,7 @@ register_table! {
         role: Role::Wire, shape: Shape::Scalar, uses: NLERP, reset: 0,
         frac: FracRule { guard: Guard::W, ..u(3) },
         golden: Golden::None,
+        rtl: Rtl::NONE,
         trace: None, listing: 140, csv: 300,
     }
 }
@@ -594,6 +700,26 @@ const fn sorted(csv: bool) -> [RegId; NREG] {
         i += 1;
     }
     ids
+}
+
+/// The registers the RTL of design point `cfg` holds in `bank`, in the order it declares
+/// them ([`RtlSlot::at`]), each with its slot there: those of its method's datapath (the bits
+/// cost model counts nlerp's and the recurrence's registers by their slots, although only the
+/// quadratic is emitted).
+pub fn rtl_bank(bank: Bank, cfg: &DatapathConfig) -> Vec<(&'static Register, RtlSlot)> {
+    let mut v: Vec<(&'static Register, RtlSlot)> = REGISTERS
+        .iter()
+        .filter(|r| r.uses.in_method(cfg.method))
+        .filter_map(|r| {
+            let slot = match bank {
+                Bank::Setup => r.rtl.setup,
+                Bank::Iteration => r.rtl.iteration,
+            }?;
+            slot.when.by(cfg).then_some((r, slot))
+        })
+        .collect();
+    v.sort_by_key(|(_, s)| s.at);
+    v
 }
 
 /// Every name, in table order, for messages and for serde.
