@@ -80,7 +80,8 @@ fn the_recurrence_follows_slerp_at_any_length() {
             assert!(e < LIMIT, "ψ {psi_deg}° len {len}: error {e}");
         }
     }
-    eprintln!("recurrence --frac 14 worst error {worst:e}");
+    // rounding leaves some error: the comparison is not vacuous
+    assert!(worst > 1e-7, "{worst}");
 }
 
 #[test]
@@ -102,7 +103,8 @@ fn nlerp_follows_float_nlerp() {
             assert!(e < LIMIT, "ψ {psi_deg}° len {len}: error {e}");
         }
     }
-    eprintln!("nlerp --frac 14 worst error {worst:e}");
+    // rounding leaves some error: the comparison is not vacuous
+    assert!(worst > 1e-7, "{worst}");
 }
 
 /// ψ = 0, len 1 and len 2: the recurrence's edge cases (1 − r² = 0 takes the zero detect,
