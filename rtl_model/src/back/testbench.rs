@@ -34,10 +34,13 @@ fn stem(file: &'static str) -> &'static str {
     file.strip_suffix(".hex").unwrap_or(file)
 }
 
-/// The compared files: every register the table records after setup or per pixel (in its
-/// listing order, as golden sets list them), then the timing and the overflow flags.
+/// The compared files: every register of the method's datapath the table records after setup
+/// or per pixel (in its listing order, as golden sets list them), then the timing and the
+/// overflow flags.
 fn compared_files(dp: &Datapath) -> Vec<File> {
+    let method = dp.config().method;
     let mut files: Vec<File> = in_listing_order()
+        .filter(|r| r.uses.in_method(method))
         .filter_map(|r| {
             let (file, per_pixel) = match r.golden {
                 Golden::Setup { file, .. } => (file, false),

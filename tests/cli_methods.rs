@@ -1,0 +1,169 @@
+//! `--method`: the competing methods from the command line — a sweep axis, TOML, the flags a
+//! method does not use, and the RTL's refusal.
+
+mod common;
+use common::*;
+
+fn col(h: &csv::StringRecord, name: &str) -> usize {
+    h.iter()
+        .position(|c| c == name)
+        .unwrap_or_else(|| panic!("no column {name}"))
+}
+
+#[test]
+fn method_is_a_sweep_axis_with_each_methods_floor() {
+    let o = spanshade(&[
+        "sweep",
+        "--spans",
+        "40",
+        "--max-len",
+        "64",
+        "--max-angle",
+        "90",
+        "--frac",
+        "12",
+        "--method",
+        "quadratic,nlerp,recurrence",
+        "--h",
+        "cheb2,exact",
+        "--format",
+        "csv",
+        "-q",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    let mut r = csv::Reader::from_reader(text.as_bytes());
+    let h = r.headers().unwrap().clone();
+    let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
+    let methods: Vec<&str> = rows.iter().map(|x| &x[col(&h, "method")]).collect();
+    // the quadratic once per h, the others once
+    assert_eq!(methods, ["quadratic", "quadratic", "nlerp", "recurrence"]);
+    let floor = |i: usize| {
+        rows[i][col(&h, "floor_max_err_vec")]
+            .parse::<f64>()
+            .unwrap()
+    };
+    let max = |i: usize| rows[i][col(&h, "max_err_vec")].parse::<f64>().unwrap();
+    // the float recurrence is slerp; float nlerp is not (its error grows with the angle)
+    assert!(floor(3) < 1e-9, "recurrence floor {}", floor(3));
+    assert!(floor(2) > 1e-3, "nlerp floor {}", floor(2));
+    for i in 0..4 {
+        // within a few 8-bit levels of its floor at --frac 12
+        assert!(
+            max(i) >= floor(i) * 0.5 && max(i) < floor(i) + 0.02,
+            "row {i}: {} floor {}",
+            max(i),
+            floor(i)
+        );
+        assert_eq!(&rows[i][col(&h, "overflows")], "0", "row {i}");
+    }
+    // each method's cost counts its own hardware
+    let cost = |i: usize| rows[i][col(&h, "cost_bits")].parse::<u64>().unwrap();
+    assert!(cost(2) != cost(0) && cost(3) != cost(0) && cost(2) != cost(3));
+}
+
+#[test]
+fn flags_a_method_does_not_use_are_errors_naming_them() {
+    let base = ["span", "--nl", "1,0,0", "--np", "0,1,0", "--len", "5"];
+    let with = |extra: &[&str]| {
+        let mut a = base.to_vec();
+        a.extend_from_slice(extra);
+        a.iter().map(|s| s.to_string()).collect::<Vec<_>>()
+    };
+    for (extra, needle) in [
+        (&["--method", "nlerp", "--h", "cheb3"][..], "--h cheb3"),
+        (
+            &["--method", "recurrence", "--iter", "horner"][..],
+            "--iter horner",
+        ),
+        (
+            &["--method", "nlerp", "--fmt", "G=s8f4"][..],
+            "register G is not in --method nlerp",
+        ),
+        (
+            &["--method", "recurrence", "--fmt", "W=s20f16"][..],
+            "register W",
+        ),
+        (
+            &["--fmt", "cos=s20f16"][..],
+            "register cos is not in --method quadratic",
+        ),
+    ] {
+        let a = with(extra);
+        let a: Vec<&str> = a.iter().map(|s| s.as_str()).collect();
+        let o = spanshade(&a);
+        assert!(!o.status.success(), "{a:?}");
+        assert!(stderr(&o).contains(needle), "{a:?}: {}", stderr(&o));
+        assert!(!stderr(&o).contains("panicked"), "{a:?}");
+    }
+    let o = spanshade(
+        &with(&["--method", "slerp"])
+            .iter()
+            .map(|s| s.as_str())
+            .collect::<Vec<_>>(),
+    );
+    assert!(!o.status.success());
+    assert!(
+        stderr(&o).contains("quadratic, nlerp or recurrence"),
+        "{}",
+        stderr(&o)
+    );
+    // a method's own register is fine
+    let o = spanshade(
+        &with(&["--method", "recurrence", "--fmt", "cos=s36f34"])
+            .iter()
+            .map(|s| s.as_str())
+            .collect::<Vec<_>>(),
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+#[test]
+fn a_methods_design_point_round_trips_through_toml() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("rec.toml");
+    let o = spanshade(&["config", "--method", "recurrence", "--frac", "12"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let toml = stdout(&o);
+    assert!(toml.contains("method = \"recurrence\"\n"), "{toml}");
+    std::fs::write(&path, &toml).unwrap();
+    let p = path.to_str().unwrap();
+    let span = |extra: &[&str]| {
+        let mut a = vec![
+            "span",
+            "--nl",
+            "1,0,0",
+            "--np",
+            "0,0.6,0.8",
+            "--len",
+            "9",
+            "--format",
+            "json",
+        ];
+        a.extend_from_slice(extra);
+        spanshade(&a)
+    };
+    let a = span(&["--config", p]);
+    let b = span(&["--method", "recurrence", "--frac", "12"]);
+    assert!(a.status.success(), "{}", stderr(&a));
+    assert_eq!(stdout(&a), stdout(&b));
+    // the quadratic's TOML has no method key (its files are what they were)
+    let q = stdout(&spanshade(&["config"]));
+    assert!(!q.contains("method"), "{q}");
+}
+
+#[test]
+fn rtl_refuses_the_methods_it_does_not_emit() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("rtl");
+    for m in ["nlerp", "recurrence"] {
+        let o = spanshade(&["rtl", "--out", out.to_str().unwrap(), "--method", m]);
+        assert!(!o.status.success());
+        let e = stderr(&o);
+        assert!(
+            e.contains(&format!("--method {m} has no RTL emitter")),
+            "{e}"
+        );
+        assert!(!out.exists(), "nothing written");
+    }
+}
