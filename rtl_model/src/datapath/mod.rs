@@ -112,6 +112,7 @@ mod regs;
 mod rsqrt_use;
 mod setup;
 mod setup64;
+mod setup_narrow;
 mod span;
 
 pub use cycle::{
@@ -200,8 +201,13 @@ pub struct Datapath {
     add_wd: adder::Adder,
     /// The recurrence's CORDIC constants (arctangent ROM, 1/gain), raw in their formats.
     cordic: recurrence::Cordic,
-    /// The batch driver's setup may run in `i64` (every format fits; see `setup64.rs`).
+    /// The batch driver's setup may run in checked `i64` (every format fits; see `setup64.rs`).
     setup64: bool,
+    /// The batch driver's setup in unchecked `i64`, where the formats bound every
+    /// intermediate (`setup_narrow.rs`); it comes first.
+    narrow: Option<setup_narrow::NarrowSetup>,
+    /// The fdiff loop this design point runs.
+    fdiff: iterate::FdiffLoop,
 }
 
 const CHECKED: &str = "exact intermediate exceeds 128 bits despite the design-point width check";
@@ -245,9 +251,18 @@ impl Datapath {
             schedule,
             cordic,
             setup64: false,
+            narrow: None,
+            fdiff: iterate::FdiffLoop::Wide,
         };
-        // the i64 setup is the quadratic's alone; the other methods take the general steps
-        dp.setup64 = dp.cfg.method == Method::Quadratic && dp.setup_fits_i64();
+        dp.fdiff = iterate::FdiffLoop::plan(&dp.cfg.formats, &dp.add_nw, &dp.add_wd, dp.rounding);
+        // the narrow setups are the quadratic's alone; the other methods take the general steps
+        let quadratic = dp.cfg.method == Method::Quadratic;
+        dp.setup64 = quadratic && dp.setup_fits_i64() && setup_narrow::knows_h(&dp.cfg.h);
+        dp.narrow = if quadratic {
+            setup_narrow::NarrowSetup::plan(&dp)
+        } else {
+            None
+        };
         Ok(dp)
     }
 
