@@ -47,7 +47,7 @@ fn method_is_a_sweep_axis_with_each_methods_floor() {
     // the float recurrence is slerp; float nlerp is not (its error grows with the angle)
     assert!(floor(3) < 1e-9, "recurrence floor {}", floor(3));
     assert!(floor(2) > 1e-3, "nlerp floor {}", floor(2));
-    for i in 0..4 {
+    for (i, row) in rows.iter().enumerate() {
         // within a few 8-bit levels of its floor at --frac 12
         assert!(
             max(i) >= floor(i) * 0.5 && max(i) < floor(i) + 0.02,
@@ -55,7 +55,7 @@ fn method_is_a_sweep_axis_with_each_methods_floor() {
             max(i),
             floor(i)
         );
-        assert_eq!(&rows[i][col(&h, "overflows")], "0", "row {i}");
+        assert_eq!(&row[col(&h, "overflows")], "0", "row {i}");
     }
     // each method's cost counts its own hardware
     let cost = |i: usize| rows[i][col(&h, "cost_bits")].parse::<u64>().unwrap();
