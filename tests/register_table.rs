@@ -146,16 +146,31 @@ fn golden_set_of(method: Method) {
     if method != Method::Quadratic {
         return; // no RTL
     }
-    // the RTL testbench (emitted from the table) reads every file of the set, and no other
+    // the RTL testbench (emitted from the table) reads every file of the set that records a
+    // register the design computes, and no other: the default has no rsqrt unit, whose files
+    // hold zeros
     let tb = rtl_model::back::testbench(&dp, &"0".repeat(64));
     let read: Vec<String> = tb
         .split("open_or_fail(\"")
         .skip(1)
         .map(|s| s.split('"').next().unwrap().to_string())
         .collect();
+    let unit = [
+        "rs_x.hex",
+        "rs_y0.hex",
+        "rs_y2.hex",
+        "rs_xy2.hex",
+        "rs_y.hex",
+    ];
+    let computed: Vec<String> = files
+        .iter()
+        .filter(|f| !unit.contains(&f.as_str()))
+        .cloned()
+        .collect();
+    assert_eq!(computed.len() + unit.len(), files.len());
     assert_eq!(
         set(read.clone()),
-        set(files),
+        set(computed),
         "the testbench reads {read:?}"
     );
 }
@@ -165,13 +180,27 @@ fn traces_show_every_traced_register_in_its_scope_and_savefile_group() {
     for m in Method::ALL {
         trace_of(m);
     }
+    // a design point without the rsqrt unit does not trace its registers, nor their group
+    let plain = Datapath::new(DatapathConfig::default()).unwrap();
+    let save = spanshade::trace::gtkw::savefile(&plain, "t.vcd", "t.gtkw", 20);
+    assert!(
+        !save.contains("rs_") && !save.contains("-rsqrt unit"),
+        "{save}"
+    );
 }
 
-/// A trace of a design point of method `m` shows the traced registers of m's datapath, and
-/// no other register.
+/// A trace of a design point of method `m` shows the traced registers it computes, and no
+/// other register (the quadratic with rsqrt h computes every quadratic register that has a
+/// trace group).
 fn trace_of(m: Method) {
+    let h = if m == Method::Quadratic {
+        "rsqrt:6,1"
+    } else {
+        "cheb2"
+    };
     let cfg = DatapathConfig {
         method: m,
+        h: h.parse().unwrap(),
         ..DatapathConfig::default()
     };
     let dp = Datapath::new(cfg).unwrap();
@@ -213,7 +242,7 @@ fn trace_of(m: Method) {
     }
     let untraced = REGISTERS
         .iter()
-        .filter(|r| r.trace.is_none() || !r.uses.in_method(m));
+        .filter(|r| r.trace.is_none() || !r.uses.computed(dp.config()));
     for r in untraced {
         for n in names(r, r.name) {
             for scope in ["setup", "coefficients", "iteration"] {
@@ -231,7 +260,18 @@ fn span_lists_every_setup_register_golden_sets_record() {
 }
 
 fn span_listing_of(m: Method) {
-    let o = spanshade(&[
+    // the quadratic with rsqrt h lists every quadratic setup register
+    let h = if m == Method::Quadratic {
+        "rsqrt:6,1"
+    } else {
+        "cheb2"
+    };
+    let cfg = DatapathConfig {
+        method: m,
+        h: h.parse().unwrap(),
+        ..DatapathConfig::default()
+    };
+    let mut args = vec![
         "span",
         "--nl",
         "1,0,0",
@@ -243,7 +283,11 @@ fn span_listing_of(m: Method) {
         "json",
         "--method",
         m.name(),
-    ]);
+    ];
+    if m == Method::Quadratic {
+        args.extend(["--h", h]);
+    }
+    let o = spanshade(&args);
     assert!(o.status.success(), "{}", stderr(&o));
     let doc: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
     let shown: Vec<String> = doc["setup"]
@@ -253,7 +297,7 @@ fn span_listing_of(m: Method) {
         .map(|r| r["register"].as_str().unwrap().to_string())
         .collect();
     let mut want = Vec::new();
-    for r in REGISTERS.iter().filter(|r| r.uses.in_method(m)) {
+    for r in REGISTERS.iter().filter(|r| r.uses.computed(&cfg)) {
         if let Golden::Setup { name, .. } = r.golden {
             want.extend(names(r, name));
         }

@@ -74,6 +74,22 @@ fn a_register_matters_exactly_where_its_row_says_it_is_used() {
         (HMethod::Cheb2, IterMethod::Fdiff, Method::Quadratic),
         (HMethod::Exact, IterMethod::Horner, Method::Quadratic),
         (HMethod::Cheb3, IterMethod::Horner, Method::Quadratic),
+        (
+            HMethod::Rsqrt {
+                seed_bits: 6,
+                iters: 1,
+            },
+            IterMethod::Fdiff,
+            Method::Quadratic,
+        ),
+        (
+            HMethod::Rsqrt {
+                seed_bits: 4,
+                iters: 0,
+            },
+            IterMethod::Horner,
+            Method::Quadratic,
+        ),
         (HMethod::Cheb2, IterMethod::Fdiff, Method::Nlerp),
         (HMethod::Cheb3, IterMethod::Horner, Method::Recurrence),
     ];
@@ -121,6 +137,7 @@ fn a_register_matters_exactly_where_its_row_says_it_is_used() {
     };
     assert!(!Uses::Iter(IterMethod::Horner).by(&nlerp_horner));
     assert_eq!(RegId::Coef.reg().uses, Uses::PolynomialH);
+    assert_eq!(RegId::RsY2.reg().uses, Uses::RsqrtNewton);
 }
 
 /// The design points the RTL checks below emit: both iteration methods, two h polynomials.

@@ -37,6 +37,8 @@
 //! checked against its format — W up to its last update, one step past the last pixel, where
 //! W = δ·N'(1 + δ/2) — and where one may not fit, the bound is +∞ (an overflow voids the
 //! linear analysis; the measured overflow count says what happened).
+//!
+//! An `rsqrt:S,I` h has no bound here (+∞): its Newton steps' roundings are not analysed.
 
 use crate::reference::errors::errors_up_to;
 use rtl_model::config::{DatapathConfig, HMethod, IterMethod, RegId, NREG};
@@ -159,8 +161,9 @@ pub fn bound_err_vec(
     max_angle_deg: f64,
     max_len: u32,
 ) -> f64 {
-    if cfg.method != rtl_model::config::Method::Quadratic {
-        // the analysis follows the quadratic's operations; the other methods have none (yet)
+    if cfg.method != rtl_model::config::Method::Quadratic || cfg.h.rsqrt().is_some() {
+        // The analysis follows the quadratic's operations; the other methods and the rsqrt
+        // unit's roundings are not analysed (yet): no bound rather than a wrong one.
         return f64::INFINITY;
     }
     let (ranges, worst) = analyse(cfg, env, max_angle_deg, max_len);

@@ -1,7 +1,7 @@
 //! The trace's signal list: which register each VCD variable shows, its scope, and its format.
 //! It iterates the register table: every register with a trace group, in listing order.
 
-use rtl_model::config::registers::{in_listing_order, Bank, Register, TraceGroup};
+use rtl_model::config::registers::{in_listing_order, Bank, TraceGroup};
 use rtl_model::config::RegId;
 use rtl_model::datapath::Regs;
 use rtl_model::fixed_point::Format;
@@ -38,15 +38,17 @@ impl RegSignal {
     }
 }
 
-/// Every traced register of the design point's method, by trace group (quadratic — setup: r,
-/// h, dt, S; coefficients: the shadow bank's G, P, Q; difference engine: W, D; output: N),
-/// each group in listing order.
+/// Every traced register the design point computes, by trace group (quadratic — setup: r, h, dt, S; rsqrt
+/// unit: rs_x, rs_y0, rs_y2, rs_xy2, rs_y; coefficients: the shadow bank's G, P, Q; difference
+/// engine: W, D; output: N; nlerp and the recurrence: their own rows), each group in listing
+/// order.
 pub fn register_signals(dp: &Datapath) -> Vec<RegSignal> {
     let mut v = Vec::new();
-    let method = dp.config().method;
+    let cfg = dp.config();
     for group in TraceGroup::ALL {
-        let ours = |r: &&Register| r.trace == Some(group) && r.uses.in_method(method);
-        for r in in_listing_order().filter(ours) {
+        // a register the design point does not compute (its row's `uses`) is not traced
+        let rows = in_listing_order().filter(|r| r.trace == Some(group));
+        for r in rows.filter(|r| r.uses.computed(cfg)) {
             for (component, name) in r.component_names(r.name).into_iter().enumerate() {
                 v.push(RegSignal {
                     group,

@@ -6,6 +6,7 @@
 
 use super::{ConfigError, DatapathConfig, IterMethod, Method, RegId};
 use crate::fixed_point::Format;
+use crate::units::Rsqrt;
 
 #[derive(Clone, Copy)]
 struct Bits {
@@ -71,6 +72,19 @@ pub fn check(cfg: &DatapathConfig) -> Result<(), ConfigError> {
     if cfg.h.coefficients().is_some() {
         fits("h = c·r + c (first Horner step)", add(mul(coef, r), coef))?;
         fits("h = h·r + c", add(mul(h, r), coef))?;
+    }
+    if let Some(u) = cfg.h.rsqrt() {
+        fits("x = 2 + 2r", add(Bits { mag: 2, frac: 0 }, r))?;
+        let mut l = List(Vec::new());
+        rsqrt_unit(&mut l, u, f, "h");
+        for i in l.0 {
+            if i.size.width > 128 {
+                return Err(ConfigError::TooWide {
+                    op: RSQRT_OPS[RSQRT_KEYS.iter().position(|k| *k == i.key).unwrap()],
+                    bits: i.size.width,
+                });
+            }
+        }
     }
     fits("S = Nl + Np", add(inp, inp))?;
     let four_h = Bits {
@@ -173,6 +187,9 @@ pub enum Op {
     Mul { a: u32, b: u32 },
     /// A sum or a difference: an adder as wide as its wider aligned operand.
     Add { width: u32 },
+    /// A variable shift of a `width`-bit word by up to `2^stages - 1` places: a barrel shifter
+    /// of `stages` rows of `width` 2:1 muxes (the rsqrt unit's normaliser and output shift).
+    Shift { width: u32, stages: u32 },
 }
 
 /// One exact intermediate of the datapath, in the order of operations of `crate::datapath`.
@@ -263,6 +280,75 @@ impl List {
     }
 }
 
+/// The rsqrt unit's intermediates (keys and what they compute, in order of operations).
+const RSQRT_KEYS: [&str; 6] = ["rsqm", "rsqo", "rsqyy", "rsqxy2", "rsqt", "rsqty"];
+const RSQRT_OPS: [&str; 6] = [
+    "rsqrt: m = x·4^-j (x normalised)",
+    "rsqrt: y·2^-j (the output)",
+    "rsqrt: y·y",
+    "rsqrt: m·y2",
+    "rsqrt: 3 - xy2",
+    "rsqrt: (3 - xy2)·y",
+];
+
+/// Bits that count 0 ..= n.
+fn bits_for(n: u32) -> u32 {
+    (32 - n.leading_zeros()).max(1)
+}
+
+/// The rsqrt unit's datapath (`crate::units::rsqrt`), formed in `stage`: the normaliser (a
+/// shift of x by 0 ..= W places), the output shift of y by j (about W/2 values), and ONE
+/// Newton step's operators, which every step reuses (each step reads y from `rs_y`).
+fn rsqrt_unit(l: &mut List, u: Rsqrt, f: &super::Formats, stage: &'static str) {
+    let fx = f[RegId::RsX];
+    let w = fx.width();
+    let m = Sized {
+        width: w + 2,
+        frac: w as i32 - 1,
+    };
+    let shift = Op::Shift {
+        width: w + 1,
+        stages: bits_for(w),
+    };
+    l.put(RSQRT_KEYS[0], stage, RSQRT_OPS[0], m, shift, 1);
+    // j = floor((p - F)/2) for p in 0 ..= W - 1
+    let (j_lo, j_hi) = (
+        (-fx.frac()).div_euclid(2),
+        (w as i32 - 1 - fx.frac()).div_euclid(2),
+    );
+    let y = Sized::of(f[RegId::RsY]);
+    let out = Sized {
+        width: y.width,
+        frac: y.frac + j_hi,
+    };
+    let oshift = Op::Shift {
+        width: y.width,
+        stages: bits_for((j_hi - j_lo) as u32),
+    };
+    l.put(RSQRT_KEYS[1], stage, RSQRT_OPS[1], out, oshift, 1);
+    if u.iters == 0 {
+        return;
+    }
+    l.mul(RSQRT_KEYS[2], stage, RSQRT_OPS[2], y, y, 1);
+    l.mul(
+        RSQRT_KEYS[3],
+        stage,
+        RSQRT_OPS[3],
+        m,
+        Sized::of(f[RegId::RsY2]),
+        1,
+    );
+    let t = l.add(
+        RSQRT_KEYS[4],
+        stage,
+        RSQRT_OPS[4],
+        Sized::constant(3, 0),
+        Sized::of(f[RegId::RsXy2]),
+        1,
+    );
+    l.mul(RSQRT_KEYS[5], stage, RSQRT_OPS[5], t, y, 1);
+}
+
 /// Every exact intermediate of the design point, its signed width and binary point, and the
 /// operator that forms it. The RTL emitter sizes its wires by the same rules ([`Sized`]);
 /// `spanshade config --widths` prints this table; the bits cost model counts its operators.
@@ -315,6 +401,18 @@ pub fn intermediates(cfg: &DatapathConfig) -> Vec<Intermediate> {
                 1,
             );
         }
+    }
+    if let Some(u) = cfg.h.rsqrt() {
+        let x = l.add(
+            "rsqx",
+            "h",
+            "2 + 2r (the rsqrt unit's x exact)",
+            Sized::constant(2, 0),
+            r.scale_pow2(1),
+            1,
+        );
+        let _ = x;
+        rsqrt_unit(&mut l, u, f, "h");
     }
     let k = l.add(
         "k2",
@@ -414,6 +512,14 @@ pub fn roms(cfg: &DatapathConfig) -> Vec<Rom> {
             what: "the coefficients of h",
             entries: c.len() as u64,
             width: cfg.formats[RegId::Coef].width(),
+        });
+    }
+    if let Some(u) = cfg.h.rsqrt() {
+        v.push(Rom {
+            name: "rsqrt_seed",
+            what: "{overflow, y0 = 2/(sqrt(a) + sqrt(b))} for the rsqrt unit's indices 2^(S-2) ..= 2^S - 1",
+            entries: u.rom_words() as u64,
+            width: cfg.formats[RegId::RsY0].width() + 1,
         });
     }
     v

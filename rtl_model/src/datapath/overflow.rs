@@ -7,10 +7,19 @@ use crate::config::{RegId, NREG};
 /// Cycles count from the edge that accepted the span (cycle 0: the inputs are latched, and a
 /// non-representable input overflows `in`), in the unstalled schedule: setup step k at cycle k,
 /// pixel i at cycle `setup_latency + 1 + i`. Both drivers report the same cycles.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct SpanOverflow {
     count: [u32; NREG],
     first: [u32; NREG],
+}
+
+impl Default for SpanOverflow {
+    fn default() -> Self {
+        SpanOverflow {
+            count: [0; NREG],
+            first: [0; NREG],
+        }
+    }
 }
 
 impl SpanOverflow {

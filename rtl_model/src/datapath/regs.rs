@@ -3,6 +3,7 @@
 use super::overflow::SpanOverflow;
 use super::span::{SpanInput, Vec3Raw};
 use crate::config::RegId;
+use crate::units::RsqrtRegs;
 use std::slice::from_ref;
 
 /// The setup stage's registers. They are also the shadow coefficient bank: when setup is done
@@ -28,6 +29,8 @@ pub struct SetupRegs {
     pub dl: Vec3Raw,
     /// The recurrence's setup registers (see `datapath/recurrence.rs`).
     pub rec: RecSetup,
+    /// The rsqrt unit's registers (all 0 where the design point has no unit).
+    pub rs: RsqrtRegs,
     pub ovf: SpanOverflow,
 }
 
@@ -96,6 +99,11 @@ impl SetupRegs {
             RegId::Sin => from_ref(&self.rec.sin),
             RegId::Ratio => from_ref(&self.rec.k),
             RegId::N1 => &self.rec.n1,
+            RegId::RsX => from_ref(&self.rs.x),
+            RegId::RsY0 => from_ref(&self.rs.y0),
+            RegId::RsY2 => from_ref(&self.rs.y2),
+            RegId::RsXy2 => from_ref(&self.rs.xy2),
+            RegId::RsY => from_ref(&self.rs.y),
             RegId::In
             | RegId::Coef
             | RegId::N
