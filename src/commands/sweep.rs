@@ -48,7 +48,8 @@ pub struct SweepArgs {
     /// apply to the quadratic's points.
     #[arg(long, value_name = "LIST")]
     pub method: Option<String>,
-    /// Axis: h methods, a comma list (exact, cheb2, cheb3; poly:c0,c1,.. lists separate with ;).
+    /// Axis: h methods, a comma list (exact, cheb2, cheb3, rsqrt:S,I; poly:c0,c1,.. lists
+    /// separate with ;).
     #[arg(long = "h", value_name = "LIST")]
     pub h: Option<String>,
     /// Axis: iteration methods, a comma list (fdiff, horner).
