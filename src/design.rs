@@ -23,7 +23,8 @@ pub struct DesignArgs {
     /// One register's format, REG=FMT (repeatable), e.g. --fmt W=s26f24.
     #[arg(long = "fmt", value_name = "REG=FMT")]
     pub fmt: Vec<String>,
-    /// h method: exact, cheb2, cheb3, or poly:c0,c1,... (ascending powers).
+    /// h method: exact, cheb2, cheb3, poly:c0,c1,... (ascending powers), minimaxN@DEG[+exact1]
+    /// (fitted for the design point, see fit-h) or rsqrt:SEED_BITS,ITERS.
     #[arg(long = "h", value_name = "METHOD")]
     pub h: Option<HMethod>,
     /// Iteration method: fdiff (N += W, W += D) or horner.

@@ -44,7 +44,7 @@ pub struct SweepArgs {
     /// Axis: one register's width or fraction bits, REG.width=A..=B or REG.frac=A..=B (repeatable).
     #[arg(long, value_name = "REG.FIELD=RANGE")]
     pub vary: Vec<String>,
-    /// Axis: h methods, a comma list (exact, cheb2, cheb3; poly:c0,c1,.. lists separate with ;).
+    /// Axis: h methods, a comma list (exact, cheb2, cheb3, poly:c0,c1,.., minimaxN@DEG, rsqrt:S,I).
     #[arg(long = "h", value_name = "LIST")]
     pub h: Option<String>,
     /// Axis: iteration methods, a comma list (fdiff, horner).

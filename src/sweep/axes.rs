@@ -79,20 +79,28 @@ where
     Ok(items)
 }
 
-/// Split at commas, but keep `poly:a,b,c` together (a poly's coefficients are comma-separated;
-/// in a list, separate several with `;`).
+/// Split at commas, keeping an item's own numbers with it (`poly:a,b,c`, `rsqrt:S,I`: a piece
+/// that is a plain number continues the `name:` item before it). Items may also be separated
+/// with `;`, which then is the only separator.
 fn split_list(text: &str) -> Vec<String> {
-    if text.contains("poly:") {
+    if text.contains(';') {
         return text
             .split(';')
             .map(|s| s.trim().to_string())
             .filter(|s| !s.is_empty())
             .collect();
     }
-    text.split(',')
-        .map(|s| s.trim().to_string())
-        .filter(|s| !s.is_empty())
-        .collect()
+    let mut out: Vec<String> = Vec::new();
+    for piece in text.split(',').map(str::trim).filter(|s| !s.is_empty()) {
+        match out.last_mut() {
+            Some(prev) if prev.contains(':') && piece.parse::<f64>().is_ok() => {
+                prev.push(',');
+                prev.push_str(piece);
+            }
+            _ => out.push(piece.to_string()),
+        }
+    }
+    out
 }
 
 /// Which field of a register `--vary` changes.
@@ -286,6 +294,19 @@ mod tests {
                 .to_string();
             assert!(e.starts_with("--frac"), "{e}");
         }
+    }
+
+    #[test]
+    fn name_lists_keep_an_items_own_numbers() {
+        let h =
+            parse_name_list::<HMethod>("--h", "cheb2,rsqrt:6,1,poly:0.7,-0.3,minimax2@60").unwrap();
+        let names: Vec<String> = h.iter().map(|h| h.to_string()).collect();
+        assert_eq!(
+            names,
+            ["cheb2", "rsqrt:6,1", "poly:0.7,-0.3", "minimax2@60"]
+        );
+        let h = parse_name_list::<HMethod>("--h", "poly:0.7,-0.3;poly:0.7,-0.31").unwrap();
+        assert_eq!(h.len(), 2);
     }
 
     #[test]
