@@ -79,28 +79,28 @@ where
     Ok(items)
 }
 
-/// Split at commas, keeping an item's own numbers with it (`poly:a,b,c`, `rsqrt:S,I`: a piece
-/// that is a plain number continues the `name:` item before it). Items may also be separated
-/// with `;`, which then is the only separator.
+/// Split at commas, but keep `poly:a,b,c` together (a poly's coefficients are comma-separated;
+/// in a list, separate several with `;`) and `rsqrt:S,I` (`--h exact,rsqrt:6,1,rsqrt:8,2`).
 fn split_list(text: &str) -> Vec<String> {
-    if text.contains(';') {
+    if text.contains("poly:") {
         return text
             .split(';')
             .map(|s| s.trim().to_string())
             .filter(|s| !s.is_empty())
             .collect();
     }
-    let mut out: Vec<String> = Vec::new();
-    for piece in text.split(',').map(str::trim).filter(|s| !s.is_empty()) {
-        match out.last_mut() {
-            Some(prev) if prev.contains(':') && piece.parse::<f64>().is_ok() => {
-                prev.push(',');
-                prev.push_str(piece);
-            }
-            _ => out.push(piece.to_string()),
+    let mut items: Vec<String> = Vec::new();
+    for s in text.split(',').map(str::trim).filter(|s| !s.is_empty()) {
+        // `rsqrt:S,I` keeps its own comma: an integer after `rsqrt:S` is its I
+        let joins = items.last().is_some_and(|last| {
+            last.to_ascii_lowercase().starts_with("rsqrt:") && !last.contains(',')
+        }) && s.bytes().all(|b| b.is_ascii_digit());
+        match items.last_mut() {
+            Some(last) if joins => *last = format!("{last},{s}"),
+            _ => items.push(s.to_string()),
         }
     }
-    out
+    items
 }
 
 /// Which field of a register `--vary` changes.
@@ -297,16 +297,13 @@ mod tests {
     }
 
     #[test]
-    fn name_lists_keep_an_items_own_numbers() {
-        let h =
-            parse_name_list::<HMethod>("--h", "cheb2,rsqrt:6,1,poly:0.7,-0.3,minimax2@60").unwrap();
-        let names: Vec<String> = h.iter().map(|h| h.to_string()).collect();
+    fn rsqrt_methods_keep_their_comma_in_a_list() {
         assert_eq!(
-            names,
-            ["cheb2", "rsqrt:6,1", "poly:0.7,-0.3", "minimax2@60"]
+            split_list("exact, rsqrt:6,1,rsqrt:8,2,cheb3"),
+            ["exact", "rsqrt:6,1", "rsqrt:8,2", "cheb3"]
         );
-        let h = parse_name_list::<HMethod>("--h", "poly:0.7,-0.3;poly:0.7,-0.31").unwrap();
-        assert_eq!(h.len(), 2);
+        // a bare `rsqrt:6` followed by a name is left alone (the h parser names it)
+        assert_eq!(split_list("rsqrt:6,cheb2"), ["rsqrt:6", "cheb2"]);
     }
 
     #[test]
