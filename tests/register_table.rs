@@ -7,7 +7,7 @@ mod common;
 use common::*;
 
 use rtl_model::config::registers::{Golden, Shape, AXES};
-use rtl_model::config::{DatapathConfig, Formats, RegId, NREG, REGISTERS};
+use rtl_model::config::{DatapathConfig, Formats, Method, RegId, NREG, REGISTERS};
 use rtl_model::datapath::{Simulator, SpanOverflow};
 use rtl_model::Datapath;
 use spanshade::output::{render, OutputFormat};
@@ -56,6 +56,7 @@ fn the_sweep_has_one_fmt_column_per_register() {
         config: "dp000".into(),
         label: "x".into(),
         formats,
+        method: "quadratic".into(),
         h: "cheb2".into(),
         iter: "fdiff".into(),
         rounding: "nearest".into(),
@@ -105,8 +106,15 @@ fn the_sweep_has_one_fmt_column_per_register() {
 
 #[test]
 fn golden_sets_record_every_register_the_table_says() {
+    for m in Method::ALL {
+        golden_set_of(m);
+    }
+}
+
+/// A set of a design point of method `m` has a file for each register of m's datapath.
+fn golden_set_of(method: Method) {
     let mut want = Vec::new();
-    for r in &REGISTERS {
+    for r in REGISTERS.iter().filter(|r| r.uses.in_method(method)) {
         match r.golden {
             Golden::Inputs(ends) => want.extend(ends.map(|e| e.0.to_string())),
             Golden::Setup { file, .. } | Golden::Pixels(file) => want.push(file.to_string()),
@@ -114,7 +122,11 @@ fn golden_sets_record_every_register_the_table_says() {
         }
     }
     let dir = tempfile::tempdir().unwrap();
-    let dp = Datapath::new(DatapathConfig::default()).unwrap();
+    let cfg = DatapathConfig {
+        method,
+        ..DatapathConfig::default()
+    };
+    let dp = Datapath::new(cfg).unwrap();
     let params = spanshade::golden::GoldenParams {
         seed: 1,
         spans: 3,
@@ -127,8 +139,14 @@ fn golden_sets_record_every_register_the_table_says() {
     want.push("len.hex".into());
     // the files that are no register's: timing, flags, counts, digest
     want.extend(spanshade::golden::TIMING_FILES.map(String::from));
-    assert_eq!(set(files.clone()), set(want), "{files:?}");
-    assert!(spanshade::golden::check(dir.path()).unwrap().passed());
+    assert_eq!(set(files.clone()), set(want), "{method}: {files:?}");
+    assert!(
+        spanshade::golden::check(dir.path()).unwrap().passed(),
+        "{method}"
+    );
+    if method != Method::Quadratic {
+        return; // no RTL
+    }
     // the RTL testbench (emitted from the table) reads every file of the set that records a
     // register the design computes, and no other: the default has no rsqrt unit, whose files
     // hold zeros
@@ -160,9 +178,30 @@ fn golden_sets_record_every_register_the_table_says() {
 
 #[test]
 fn traces_show_every_traced_register_in_its_scope_and_savefile_group() {
-    // rsqrt h with fdiff computes every register that has a trace group
+    for m in Method::ALL {
+        trace_of(m);
+    }
+    // a design point without the rsqrt unit does not trace its registers, nor their group
+    let plain = Datapath::new(DatapathConfig::default()).unwrap();
+    let save = spanshade::trace::gtkw::savefile(&plain, "t.vcd", "t.gtkw", 20);
+    assert!(
+        !save.contains("rs_") && !save.contains("-rsqrt unit"),
+        "{save}"
+    );
+}
+
+/// A trace of a design point of method `m` shows the traced registers it computes, and no
+/// other register (the quadratic with rsqrt h computes every quadratic register that has a
+/// trace group).
+fn trace_of(m: Method) {
+    let h = if m == Method::Quadratic {
+        "rsqrt:6,1"
+    } else {
+        "cheb2"
+    };
     let cfg = DatapathConfig {
-        h: "rsqrt:6,1".parse().unwrap(),
+        method: m,
+        h: h.parse().unwrap(),
         ..DatapathConfig::default()
     };
     let dp = Datapath::new(cfg).unwrap();
@@ -179,12 +218,12 @@ fn traces_show_every_traced_register_in_its_scope_and_savefile_group() {
     obs.finish().unwrap();
     let header = vcd::Parser::new(&bytes[..]).parse_header().unwrap();
     let save = spanshade::trace::gtkw::savefile(&dp, "t.vcd", "t.gtkw", 20);
-    for r in REGISTERS.iter() {
+    for r in REGISTERS.iter().filter(|r| r.uses.in_method(m)) {
         let Some(group) = r.trace else { continue };
         for n in names(r, r.name) {
             assert!(
                 header.find_var(&["spanshade", group.scope(), &n]).is_some(),
-                "{n} in scope {}",
+                "{m}: {n} in scope {}",
                 group.scope()
             );
             assert!(
@@ -202,14 +241,9 @@ fn traces_show_every_traced_register_in_its_scope_and_savefile_group() {
             r.name
         );
     }
-    // a design point without the rsqrt unit does not trace its registers, nor their group
-    let plain = Datapath::new(DatapathConfig::default()).unwrap();
-    let save = spanshade::trace::gtkw::savefile(&plain, "t.vcd", "t.gtkw", 20);
-    assert!(
-        !save.contains("rs_") && !save.contains("-rsqrt unit"),
-        "{save}"
-    );
-    let untraced = REGISTERS.iter().filter(|r| r.trace.is_none());
+    let untraced = REGISTERS
+        .iter()
+        .filter(|r| r.trace.is_none() || !r.uses.computed(dp.config()));
     for r in untraced {
         for n in names(r, r.name) {
             for scope in ["setup", "coefficients", "iteration"] {
@@ -221,7 +255,24 @@ fn traces_show_every_traced_register_in_its_scope_and_savefile_group() {
 
 #[test]
 fn span_lists_every_setup_register_golden_sets_record() {
-    let o = spanshade(&[
+    for m in Method::ALL {
+        span_listing_of(m);
+    }
+}
+
+fn span_listing_of(m: Method) {
+    // the quadratic with rsqrt h lists every quadratic setup register
+    let h = if m == Method::Quadratic {
+        "rsqrt:6,1"
+    } else {
+        "cheb2"
+    };
+    let cfg = DatapathConfig {
+        method: m,
+        h: h.parse().unwrap(),
+        ..DatapathConfig::default()
+    };
+    let mut args = vec![
         "span",
         "--nl",
         "1,0,0",
@@ -231,9 +282,13 @@ fn span_lists_every_setup_register_golden_sets_record() {
         "5",
         "--format",
         "json",
-        "--h",
-        "rsqrt:6,1",
-    ]);
+        "--method",
+        m.name(),
+    ];
+    if m == Method::Quadratic {
+        args.extend(["--h", h]);
+    }
+    let o = spanshade(&args);
     assert!(o.status.success(), "{}", stderr(&o));
     let doc: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
     let shown: Vec<String> = doc["setup"]
@@ -243,10 +298,10 @@ fn span_lists_every_setup_register_golden_sets_record() {
         .map(|r| r["register"].as_str().unwrap().to_string())
         .collect();
     let mut want = Vec::new();
-    for r in &REGISTERS {
+    for r in REGISTERS.iter().filter(|r| r.uses.computed(&cfg)) {
         if let Golden::Setup { name, .. } = r.golden {
             want.extend(names(r, name));
         }
     }
-    assert_eq!(set(shown.clone()), set(want), "{shown:?}");
+    assert_eq!(set(shown.clone()), set(want), "{m}: {shown:?}");
 }

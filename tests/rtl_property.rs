@@ -41,6 +41,23 @@ rs_y0 = "u4f3"
 rs_y2 = "u4f3"
 rs_xy2 = "u5f3"
 rs_y = "u4f3"
+sin2 = "s16f14"
+V = "s24f22"
+isin = "u26f14"
+sinp = "u23f22"
+cx = "s32f30"
+cy = "s32f30"
+cz = "s25f22"
+th = "s25f22"
+cos = "s32f30"
+sin = "s24f22"
+k = "s24f22"
+Dl = "s25f22"
+N1 = "s32f30"
+L = "s24f22"
+Rn = "s32f30"
+m = "u23f22"
+ny = "u25f22"
 "#,
 ];
 
@@ -97,6 +114,7 @@ fn design(rng: &mut Prng) -> Datapath {
             max_len,
             h,
             iter: pick(rng, &IterMethod::ALL),
+            method: Default::default(),
             rounding: pick(rng, &Rounding::ALL),
             overflow: pick(rng, &OverflowMode::ALL),
             formats,

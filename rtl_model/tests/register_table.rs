@@ -3,7 +3,7 @@
 
 use rtl_model::back;
 use rtl_model::config::registers::{rtl_bank, Bank, Golden, Port, Role, Uses};
-use rtl_model::config::{DatapathConfig, HMethod, IterMethod, RegId, REGISTERS};
+use rtl_model::config::{DatapathConfig, HMethod, IterMethod, Method, RegId, REGISTERS};
 use rtl_model::datapath::{Regs, SpanInput, Vec3Raw};
 use rtl_model::fixed_point::OverflowMode;
 use rtl_model::Datapath;
@@ -70,16 +70,17 @@ fn outputs(cfg: &DatapathConfig) -> Vec<(Vec<Vec3Raw>, u64)> {
 #[test]
 fn a_register_matters_exactly_where_its_row_says_it_is_used() {
     let methods = [
-        (HMethod::Exact, IterMethod::Fdiff),
-        (HMethod::Cheb2, IterMethod::Fdiff),
-        (HMethod::Exact, IterMethod::Horner),
-        (HMethod::Cheb3, IterMethod::Horner),
+        (HMethod::Exact, IterMethod::Fdiff, Method::Quadratic),
+        (HMethod::Cheb2, IterMethod::Fdiff, Method::Quadratic),
+        (HMethod::Exact, IterMethod::Horner, Method::Quadratic),
+        (HMethod::Cheb3, IterMethod::Horner, Method::Quadratic),
         (
             HMethod::Rsqrt {
                 seed_bits: 6,
                 iters: 1,
             },
             IterMethod::Fdiff,
+            Method::Quadratic,
         ),
         (
             HMethod::Rsqrt {
@@ -87,12 +88,16 @@ fn a_register_matters_exactly_where_its_row_says_it_is_used() {
                 iters: 0,
             },
             IterMethod::Horner,
+            Method::Quadratic,
         ),
+        (HMethod::Cheb2, IterMethod::Fdiff, Method::Nlerp),
+        (HMethod::Cheb3, IterMethod::Horner, Method::Recurrence),
     ];
-    for (h, iter) in methods {
+    for (h, iter, method) in methods {
         let base = DatapathConfig {
             h: h.clone(),
             iter,
+            method,
             overflow: OverflowMode::Wrap,
             ..DatapathConfig::default()
         };
@@ -106,21 +111,31 @@ fn a_register_matters_exactly_where_its_row_says_it_is_used() {
                 continue;
             }
             let got = outputs(&cfg);
-            if r.uses.by(&h, iter) {
-                assert_ne!(got, want, "{} is used by {h} {iter}", r.name);
+            if r.uses.by(&cfg) {
+                assert_ne!(got, want, "{} is used by {method} {h} {iter}", r.name);
             } else {
                 let pixels =
                     |o: &[(Vec<Vec3Raw>, u64)]| o.iter().map(|x| x.0.clone()).collect::<Vec<_>>();
                 assert_eq!(
                     pixels(&got),
                     pixels(&want),
-                    "{} is not used by {h} {iter}",
+                    "{} is not used by {method} {h} {iter}",
                     r.name
                 );
             }
         }
     }
-    assert!(Uses::Iter(IterMethod::Horner).by(&HMethod::Exact, IterMethod::Horner));
+    let horner = DatapathConfig {
+        h: HMethod::Exact,
+        iter: IterMethod::Horner,
+        ..DatapathConfig::default()
+    };
+    assert!(Uses::Iter(IterMethod::Horner).by(&horner));
+    let nlerp_horner = DatapathConfig {
+        method: Method::Nlerp,
+        ..horner
+    };
+    assert!(!Uses::Iter(IterMethod::Horner).by(&nlerp_horner));
     assert_eq!(RegId::Coef.reg().uses, Uses::PolynomialH);
     assert_eq!(RegId::RsY2.reg().uses, Uses::RsqrtNewton);
 }
@@ -180,12 +195,10 @@ fn every_stored_register_has_its_place_in_the_rtl() {
         // a design point that uses a stored register holds it in some bank of its RTL
         for dp in rtl_points() {
             let cfg = dp.config();
-            if stored && r.uses.by(&cfg.h, cfg.iter) {
-                let held = [Bank::Setup, Bank::Iteration].iter().any(|b| {
-                    rtl_bank(*b, &cfg.h, cfg.iter)
-                        .iter()
-                        .any(|(x, _)| x.id == r.id)
-                });
+            if stored && r.uses.by(cfg) {
+                let held = [Bank::Setup, Bank::Iteration]
+                    .iter()
+                    .any(|b| rtl_bank(*b, cfg).iter().any(|(x, _)| x.id == r.id));
                 assert!(
                     held,
                     "{} is used by {} {} but not in its RTL",
@@ -195,14 +208,22 @@ fn every_stored_register_has_its_place_in_the_rtl() {
         }
     }
     for bank in [Bank::Setup, Bank::Iteration] {
-        for iter in [IterMethod::Fdiff, IterMethod::Horner] {
-            let at: Vec<u16> = rtl_bank(bank, &HMethod::Cheb2, iter)
-                .iter()
-                .map(|(_, s)| s.at)
-                .collect();
+        for (iter, method) in [
+            (IterMethod::Fdiff, Method::Quadratic),
+            (IterMethod::Horner, Method::Quadratic),
+            (IterMethod::Fdiff, Method::Nlerp),
+            (IterMethod::Fdiff, Method::Recurrence),
+        ] {
+            let cfg = DatapathConfig {
+                h: HMethod::Cheb2,
+                iter,
+                method,
+                ..DatapathConfig::default()
+            };
+            let at: Vec<u16> = rtl_bank(bank, &cfg).iter().map(|(_, s)| s.at).collect();
             assert!(
                 at.windows(2).all(|w| w[0] < w[1]),
-                "{bank:?} {iter}: positions {at:?}"
+                "{bank:?} {method} {iter}: positions {at:?}"
             );
         }
     }
@@ -219,7 +240,7 @@ fn the_rtl_emitter_holds_every_register_of_the_table() {
         let v = back::verilog(&dp).unwrap();
         let tb = back::testbench(&dp, &"0".repeat(64));
         for (bank, prefix) in [(Bank::Setup, "s"), (Bank::Iteration, "it")] {
-            for (r, slot) in rtl_bank(bank, &cfg.h, cfg.iter) {
+            for (r, slot) in rtl_bank(bank, cfg) {
                 let w = dp.format(r.id).width();
                 for name in slot.names {
                     for c in r.component_names(&format!("{prefix}_{name}")) {

@@ -33,15 +33,15 @@ pub struct Timing {
     pub accept: Vec<u64>,
     pub pix0: Vec<u64>,
     /// Bit k: register `RegId::ALL[k]` overflowed in the span (setup and pixels).
-    pub flags: Vec<u32>,
+    pub flags: Vec<u64>,
 }
 
 /// The overflow flags of a span: one bit per register, in `RegId::ALL` order.
-pub fn flag_word(o: &SpanOverflow) -> u32 {
+pub fn flag_word(o: &SpanOverflow) -> u64 {
     RegId::ALL
         .iter()
         .filter(|r| o.count(**r) > 0)
-        .fold(0, |w, r| w | 1 << r.index())
+        .fold(0, |w, r| w | 1u64 << r.index())
 }
 
 /// The format of the flags word.
@@ -236,3 +236,7 @@ pub fn check_timing(
     }
     Ok(())
 }
+const _: () = assert!(
+    NREG <= 64,
+    "the overflow flags word is a u64: one bit per register"
+);

@@ -92,7 +92,7 @@ pub fn sized_registers(
     let mut out = Vec::new();
     for r in REGISTERS
         .iter()
-        .filter(|reg| reg.uses.by(&cfg.h, cfg.iter))
+        .filter(|reg| reg.uses.by(cfg))
         .map(|reg| reg.id)
     {
         if ranges.get(r).is_none() {

@@ -162,8 +162,9 @@ pub fn bound_err_vec(
     max_angle_deg: f64,
     max_len: u32,
 ) -> f64 {
-    if cfg.h.rsqrt().is_some() {
-        // The rsqrt unit's roundings are not analysed (yet): no bound rather than a wrong one.
+    if cfg.method != rtl_model::config::Method::Quadratic || cfg.h.rsqrt().is_some() {
+        // The analysis follows the quadratic's operations; the other methods and the rsqrt
+        // unit's roundings are not analysed (yet): no bound rather than a wrong one.
         return f64::INFINITY;
     }
     let (ranges, worst) = analyse(cfg, env, max_angle_deg, max_len);

@@ -47,7 +47,7 @@ fn bits_for(n: u32) -> u64 {
 pub fn bits(cfg: &DatapathConfig) -> Bits {
     let mut b = Bits::default();
     for bank in [Bank::Setup, Bank::Iteration] {
-        for (r, slot) in rtl_bank(bank, &cfg.h, cfg.iter) {
+        for (r, slot) in rtl_bank(bank, cfg) {
             let words = (slot.names.len() * r.shape.words()) as u64;
             b.registers += words * cfg.formats[r.id].width() as u64;
         }
@@ -58,7 +58,7 @@ pub fn bits(cfg: &DatapathConfig) -> Bits {
     // for a register of a unit the design has not (it is constant 0: no hardware)
     let flags = REGISTERS
         .iter()
-        .filter(|r| !r.uses.absent_unit(&cfg.h, cfg.iter))
+        .filter(|r| !r.uses.absent_unit(cfg))
         .count() as u64;
     b.registers += 2 * len + cfg.counter_bits() as u64 + bits_for(latency) + 2 * flags + 2;
     for i in intermediates(cfg) {
@@ -134,7 +134,7 @@ mod tests {
             // those of a unit the design has not are constant 0, not counted
             let absent = rtl_model::config::REGISTERS
                 .iter()
-                .filter(|r| r.uses.absent_unit(&cfg.h, cfg.iter))
+                .filter(|r| r.uses.absent_unit(&cfg))
                 .count() as u64;
             assert_eq!(
                 bits(&cfg).registers,

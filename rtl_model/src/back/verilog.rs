@@ -253,6 +253,7 @@ impl<'a> Design<'a> {
                         fl.push((RegId::D, qd.ovf));
                     }
                 }
+                other => unreachable!("check_buildable refuses non-quadratic steps ({other:?})"),
             }
             let fname = format!("f_step{}", k + 1);
             writeln!(
@@ -478,7 +479,7 @@ impl<'a> Design<'a> {
     /// The table's registers of one RTL bank: (register, its Verilog name in the bank).
     fn bank(&self, bank: Bank) -> Vec<(&'static Register, &'static str)> {
         let cfg = self.dp.config();
-        rtl_bank(bank, &cfg.h, cfg.iter)
+        rtl_bank(bank, cfg)
             .into_iter()
             .flat_map(|(r, slot)| slot.names.iter().map(move |n| (r, *n)))
             .collect()

@@ -36,7 +36,7 @@
 //! let cfg = DatapathConfig::default();
 //! let vectors: Vec<&str> = REGISTERS
 //!     .iter()
-//!     .filter(|r| r.shape == Shape::Vector && r.uses.by(&cfg.h, cfg.iter))
+//!     .filter(|r| r.shape == Shape::Vector && r.uses.by(&cfg))
 //!     .map(|r| r.name)
 //!     .collect();
 //! assert_eq!(vectors, ["in", "S", "G", "P", "Q", "W", "D", "N"]);
@@ -45,8 +45,9 @@
 //! assert_eq!(columns, ["fmt_N", "fmt_W", "fmt_D"]);
 //! ```
 
-use super::h_method::HMethod;
 use super::iter_method::IterMethod;
+use super::method::Method;
+use super::DatapathConfig;
 
 /// One word, or three (x, y, z) computed alike.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -84,42 +85,71 @@ pub enum Role {
 /// Which design points use a register's value (elsewhere its format changes nothing).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Uses {
+    /// Every design point, whatever its method.
     Always,
-    /// Only an h method with polynomial coefficients (not `exact`).
+    /// Only the quadratic with an h method with polynomial coefficients (not `exact`).
     PolynomialH,
-    /// Only that iteration method.
+    /// Only the quadratic with that iteration method.
     Iter(IterMethod),
-    /// Only a design point with the rsqrt unit (`crate::units::rsqrt`): today the `rsqrt:S,I`
-    /// h method.
+    /// Only these methods (whatever their h and iteration).
+    Methods(&'static [Method]),
+    /// Only a design point with the rsqrt unit (`crate::units::rsqrt`): today the quadratic's
+    /// `rsqrt:S,I` h method (nlerp and the recurrence use an ideal stand-in, not the unit).
     RsqrtUnit,
     /// Only a design point whose rsqrt unit takes at least one Newton step.
     RsqrtNewton,
 }
 
 impl Uses {
-    pub fn by(self, h: &HMethod, iter: IterMethod) -> bool {
+    /// Whether the design point `cfg` uses the register's value.
+    pub fn by(self, cfg: &DatapathConfig) -> bool {
         match self {
             Uses::Always => true,
-            Uses::PolynomialH => h.coefficients().is_some(),
-            Uses::Iter(m) => m == iter,
-            Uses::RsqrtUnit => h.rsqrt().is_some(),
-            Uses::RsqrtNewton => h.rsqrt().is_some_and(|u| u.iters >= 1),
+            Uses::PolynomialH => cfg.method == Method::Quadratic && cfg.h.coefficients().is_some(),
+            Uses::Iter(m) => cfg.method == Method::Quadratic && m == cfg.iter,
+            Uses::Methods(ms) => ms.contains(&cfg.method),
+            Uses::RsqrtUnit => cfg.method == Method::Quadratic && cfg.h.rsqrt().is_some(),
+            Uses::RsqrtNewton => {
+                cfg.method == Method::Quadratic && cfg.h.rsqrt().is_some_and(|u| u.iters >= 1)
+            }
+        }
+    }
+
+    /// Whether the datapath of `method` has this register at all (whatever it uses of it for
+    /// the other choices of the design point). Golden sets list the registers of the design
+    /// point's method.
+    pub fn in_method(self, method: Method) -> bool {
+        match self {
+            Uses::Always => true,
+            Uses::PolynomialH | Uses::Iter(_) | Uses::RsqrtUnit | Uses::RsqrtNewton => {
+                method == Method::Quadratic
+            }
+            Uses::Methods(ms) => ms.contains(&method),
         }
     }
 
     /// Whether the design point computes the register at all: where it [`Uses::by`] it, and
     /// also where only the iteration method leaves it unread (Horner's setup still computes W0
     /// and D). Traces and `span` show exactly these registers.
-    pub fn computed(self, h: &HMethod, iter: IterMethod) -> bool {
-        matches!(self, Uses::Iter(_)) || self.by(h, iter)
+    pub fn computed(self, cfg: &DatapathConfig) -> bool {
+        (matches!(self, Uses::Iter(_)) && cfg.method == Method::Quadratic) || self.by(cfg)
     }
 
     /// Whether the register belongs to a shared unit (`crate::units`) the design point does not
     /// have, or does not run (no Newton step): the RTL's overflow flag for it is constant 0.
-    pub fn absent_unit(self, h: &HMethod, iter: IterMethod) -> bool {
-        matches!(self, Uses::RsqrtUnit | Uses::RsqrtNewton) && !self.by(h, iter)
+    /// Also where the register is another method's (nlerp's, the recurrence's).
+    pub fn absent_unit(self, cfg: &DatapathConfig) -> bool {
+        (matches!(self, Uses::RsqrtUnit | Uses::RsqrtNewton) && !self.by(cfg))
+            || !self.in_method(cfg.method)
     }
 }
+
+/// The quadratic alone.
+pub const QUADRATIC: Uses = Uses::Methods(&[Method::Quadratic]);
+/// nlerp alone.
+pub const NLERP: Uses = Uses::Methods(&[Method::Nlerp]);
+/// The recurrence alone.
+pub const RECURRENCE: Uses = Uses::Methods(&[Method::Recurrence]);
 
 /// The guard bits a register gets beyond `--frac F`'s fraction bits.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -399,7 +429,7 @@ register_table! {
     }
     /// r = Nl·Np.
     R "r" {
-        role: Role::Setup, shape: Shape::Scalar, uses: Uses::Always, reset: 0,
+        role: Role::Setup, shape: Shape::Scalar, uses: Uses::Methods(&[Method::Quadratic, Method::Recurrence]), reset: 0,
         frac: s(2, Guard::None),
         golden: Golden::Setup { file: "r.hex", name: "r" },
         trace: Some(TraceGroup::Setup), listing: 10, csv: 70,
@@ -407,7 +437,7 @@ register_table! {
     }
     /// h ≈ 1/sqrt(2(1 + r)) (signed: Horner's partial sums are negative).
     H "h" {
-        role: Role::Setup, shape: Shape::Scalar, uses: Uses::Always, reset: 0,
+        role: Role::Setup, shape: Shape::Scalar, uses: QUADRATIC, reset: 0,
         frac: s(2, Guard::None),
         golden: Golden::Setup { file: "h.hex", name: "h" },
         trace: Some(TraceGroup::Setup), listing: 20, csv: 80,
@@ -423,7 +453,7 @@ register_table! {
     }
     /// S = Nl + Np (3-vector).
     S "S" {
-        role: Role::Setup, shape: Shape::Vector, uses: Uses::Always, reset: 0,
+        role: Role::Setup, shape: Shape::Vector, uses: QUADRATIC, reset: 0,
         frac: s(3, Guard::None),
         golden: Golden::None,
         trace: Some(TraceGroup::Setup), listing: 40, csv: 100,
@@ -431,7 +461,7 @@ register_table! {
     }
     /// The span's coefficient G (3-vector).
     G "G" {
-        role: Role::Coefficient, shape: Shape::Vector, uses: Uses::Always, reset: 0,
+        role: Role::Coefficient, shape: Shape::Vector, uses: QUADRATIC, reset: 0,
         frac: s(3, Guard::None),
         golden: Golden::Setup { file: "g.hex", name: "G" },
         trace: Some(TraceGroup::Coefficients), listing: 50, csv: 30,
@@ -439,7 +469,7 @@ register_table! {
     }
     /// The span's coefficient P (3-vector).
     P "P" {
-        role: Role::Coefficient, shape: Shape::Vector, uses: Uses::Always, reset: 0,
+        role: Role::Coefficient, shape: Shape::Vector, uses: QUADRATIC, reset: 0,
         frac: s(3, Guard::None),
         golden: Golden::Setup { file: "p.hex", name: "P" },
         trace: Some(TraceGroup::Coefficients), listing: 60, csv: 40,
@@ -447,7 +477,7 @@ register_table! {
     }
     /// The span's coefficient Q = Nl (3-vector).
     Q "Q" {
-        role: Role::Coefficient, shape: Shape::Vector, uses: Uses::Always, reset: 0,
+        role: Role::Coefficient, shape: Shape::Vector, uses: QUADRATIC, reset: 0,
         frac: s(2, Guard::None),
         golden: Golden::Setup { file: "q.hex", name: "Q" },
         trace: Some(TraceGroup::Coefficients), listing: 70, csv: 50,
@@ -544,6 +574,145 @@ register_table! {
         trace: Some(TraceGroup::Rsqrt), listing: 25, csv: 85,
         rtl: banks(at_when(25, &["rs_y"], Uses::RsqrtUnit), None),
     }
+    /// Recurrence: 1 − r² = sin²ψ, the reciprocal square root's input (signed: a rounded r
+    /// may exceed 1, and 1 − r² <= 0 takes the zero detect).
+    Sin2 "sin2" {
+        role: Role::Setup, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
+        frac: s(2, Guard::None),
+        golden: Golden::Setup { file: "sin2.hex", name: "sin2" },
+        rtl: banks(at(300, &["sin2"]), None),
+        trace: Some(TraceGroup::Setup), listing: 12, csv: 140,
+    }
+    /// Recurrence: V = Np − r·Nl (3-vector; sinψ times the unit vector U).
+    VecV "V" {
+        role: Role::Setup, shape: Shape::Vector, uses: RECURRENCE, reset: 0,
+        frac: s(2, Guard::W),
+        golden: Golden::Setup { file: "v.hex", name: "V" },
+        rtl: banks(at(310, &["v"]), None),
+        trace: Some(TraceGroup::Setup), listing: 13, csv: 150,
+    }
+    /// Recurrence: 1/sinψ = rsqrt(1 − r²) (0 where 1 − r² <= 0: no second direction).
+    Isin "isin" {
+        role: Role::Setup, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
+        frac: u(12),
+        golden: Golden::Setup { file: "isin.hex", name: "isin" },
+        rtl: banks(at(320, &["isin"]), None),
+        trace: Some(TraceGroup::Setup), listing: 14, csv: 160,
+    }
+    /// Recurrence: sinψ = (1 − r²)·(1/sinψ), the CORDIC's y input.
+    Sinp "sinp" {
+        role: Role::Setup, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
+        frac: FracRule { guard: Guard::W, ..u(1) },
+        golden: Golden::Setup { file: "sinp.hex", name: "sinp" },
+        rtl: banks(at(330, &["sinp"]), None),
+        trace: Some(TraceGroup::Setup), listing: 15, csv: 170,
+    }
+    /// Recurrence: the CORDIC's x (vectoring: from r; rotation: to cos θ).
+    Cx "cx" {
+        role: Role::Setup, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
+        frac: s(2, Guard::D),
+        golden: Golden::None,
+        rtl: banks(at(340, &["cx"]), None),
+        trace: Some(TraceGroup::Setup), listing: 16, csv: 180,
+    }
+    /// Recurrence: the CORDIC's y (vectoring: from sinψ to 0; rotation: to sin θ).
+    Cy "cy" {
+        role: Role::Setup, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
+        frac: s(2, Guard::D),
+        golden: Golden::None,
+        rtl: banks(at(350, &["cy"]), None),
+        trace: Some(TraceGroup::Setup), listing: 17, csv: 190,
+    }
+    /// Recurrence: the CORDIC's angle z (vectoring: to ψ; rotation: from θ to 0); its format
+    /// also holds the arctangent ROM and sets the number of CORDIC iterations.
+    Cz "cz" {
+        role: Role::Setup, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
+        frac: s(3, Guard::W),
+        golden: Golden::None,
+        rtl: banks(at(360, &["cz"]), None),
+        trace: Some(TraceGroup::Setup), listing: 18, csv: 200,
+    }
+    /// Recurrence: θ = ψ·dt, the angle between neighbouring pixels (signed: the CORDIC's ψ of
+    /// parallel normals may end a hair below 0).
+    Th "th" {
+        role: Role::Setup, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
+        frac: s(3, Guard::W),
+        golden: Golden::Setup { file: "th.hex", name: "th" },
+        rtl: banks(at(370, &["th"]), None),
+        trace: Some(TraceGroup::Setup), listing: 32, csv: 210,
+    }
+    /// Recurrence: c = cos θ, the recurrence's one multiplier (its error grows with k²).
+    Cos "cos" {
+        role: Role::Coefficient, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
+        frac: s(2, Guard::D),
+        golden: Golden::Setup { file: "cos.hex", name: "cos" },
+        rtl: banks(at(380, &["cos"]), at(300, &["cos"])),
+        trace: Some(TraceGroup::Coefficients), listing: 33, csv: 220,
+    }
+    /// Recurrence: sin θ.
+    Sin "sin" {
+        role: Role::Setup, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
+        frac: s(2, Guard::W),
+        golden: Golden::Setup { file: "sin.hex", name: "sin" },
+        rtl: banks(at(390, &["sin"]), None),
+        trace: Some(TraceGroup::Setup), listing: 34, csv: 230,
+    }
+    /// Recurrence: k = sin θ / sin ψ (bounded where 1/sinψ is not: V is sinψ·U).
+    Ratio "k" {
+        role: Role::Setup, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
+        frac: s(2, Guard::W),
+        golden: Golden::Setup { file: "k.hex", name: "k" },
+        rtl: banks(at(400, &["k"]), None),
+        trace: Some(TraceGroup::Setup), listing: 35, csv: 240,
+    }
+    /// nlerp: Δ = (Np − Nl)·dt, L's step (3-vector).
+    Dl "Dl" {
+        role: Role::Coefficient, shape: Shape::Vector, uses: NLERP, reset: 0,
+        frac: s(3, Guard::W),
+        golden: Golden::Setup { file: "dl.hex", name: "Dl" },
+        rtl: banks(at(410, &["dl"]), at(310, &["dl"])),
+        trace: Some(TraceGroup::Coefficients), listing: 75, csv: 250,
+    }
+    /// Recurrence: pixel 1, c·Nl + k·V (3-vector).
+    N1 "N1" {
+        role: Role::Coefficient, shape: Shape::Vector, uses: RECURRENCE, reset: 0,
+        frac: s(2, Guard::D),
+        golden: Golden::Setup { file: "n1.hex", name: "N1" },
+        rtl: banks(at(420, &["n1"]), None),
+        trace: Some(TraceGroup::Coefficients), listing: 76, csv: 260,
+    }
+    /// nlerp: L = lerp(Nl, Np, t), stepped by L += Δ (3-vector).
+    Lerp "L" {
+        role: Role::Iteration, shape: Shape::Vector, uses: NLERP, reset: 0,
+        frac: s(2, Guard::W),
+        golden: Golden::None,
+        rtl: banks(None, at(320, &["l"])),
+        trace: Some(TraceGroup::DifferenceEngine), listing: 85, csv: 270,
+    }
+    /// Recurrence: the state, pixels k and k+1 (3-vectors); the trace shows pixel k+1's.
+    Rn "Rn" {
+        role: Role::Iteration, shape: Shape::Vector, uses: RECURRENCE, reset: 0,
+        frac: s(2, Guard::D),
+        golden: Golden::None,
+        rtl: banks(None, at(330, &["ra", "rb"])),
+        trace: Some(TraceGroup::DifferenceEngine), listing: 86, csv: 280,
+    }
+    /// nlerp: m = |L|², rounded, the reciprocal square root's input per pixel.
+    Mag2 "m" {
+        role: Role::Wire, shape: Shape::Scalar, uses: NLERP, reset: 0,
+        frac: FracRule { guard: Guard::W, ..u(1) },
+        golden: Golden::None,
+        rtl: Rtl::NONE,
+        trace: None, listing: 130, csv: 290,
+    }
+    /// nlerp: y = rsqrt(m) = 1/|L| per pixel.
+    Ny "ny" {
+        role: Role::Wire, shape: Shape::Scalar, uses: NLERP, reset: 0,
+        frac: FracRule { guard: Guard::W, ..u(3) },
+        golden: Golden::None,
+        rtl: Rtl::NONE,
+        trace: None, listing: 140, csv: 300,
+    }
 }
 
 impl RegId {
@@ -609,17 +778,20 @@ const fn sorted(csv: bool) -> [RegId; NREG] {
     ids
 }
 
-/// The registers the RTL of design point (`h`, `iter`) holds in `bank`, in the order it
-/// declares them ([`RtlSlot::at`]), each with its slot there.
-pub fn rtl_bank(bank: Bank, h: &HMethod, iter: IterMethod) -> Vec<(&'static Register, RtlSlot)> {
+/// The registers the RTL of design point `cfg` holds in `bank`, in the order it declares
+/// them ([`RtlSlot::at`]), each with its slot there: those of its method's datapath (the bits
+/// cost model counts nlerp's and the recurrence's registers by their slots, although only the
+/// quadratic is emitted).
+pub fn rtl_bank(bank: Bank, cfg: &DatapathConfig) -> Vec<(&'static Register, RtlSlot)> {
     let mut v: Vec<(&'static Register, RtlSlot)> = REGISTERS
         .iter()
+        .filter(|r| r.uses.in_method(cfg.method))
         .filter_map(|r| {
             let slot = match bank {
                 Bank::Setup => r.rtl.setup,
                 Bank::Iteration => r.rtl.iteration,
             }?;
-            slot.when.by(h, iter).then_some((r, slot))
+            slot.when.by(cfg).then_some((r, slot))
         })
         .collect();
     v.sort_by_key(|(_, s)| s.at);

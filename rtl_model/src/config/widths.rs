@@ -4,7 +4,7 @@
 //! a product needs the sum of its operands' magnitude bits, a sum one bit more than its larger
 //! aligned operand.
 
-use super::{ConfigError, DatapathConfig, IterMethod, RegId};
+use super::{ConfigError, DatapathConfig, IterMethod, Method, RegId};
 use crate::fixed_point::Format;
 use crate::units::Rsqrt;
 
@@ -50,6 +50,9 @@ fn fits(op: &'static str, b: Bits) -> Result<Bits, ConfigError> {
 }
 
 pub fn check(cfg: &DatapathConfig) -> Result<(), ConfigError> {
+    if cfg.method != Method::Quadratic {
+        return super::method_widths::check(cfg);
+    }
     let f = &cfg.formats;
     let (inp, r, h, coef, s, g, p, dt) = (
         of(f[RegId::In]),
@@ -219,10 +222,10 @@ pub const PIXEL: &str = "pixel";
 pub const RTL_MAX_WIDTH: u32 = 128;
 
 /// The list `intermediates` builds.
-struct List(Vec<Intermediate>);
+pub(super) struct List(pub(super) Vec<Intermediate>);
 
 impl List {
-    fn put(
+    pub(super) fn put(
         &mut self,
         key: &str,
         stage: &'static str,
@@ -241,7 +244,7 @@ impl List {
         });
         size
     }
-    fn mul(
+    pub(super) fn mul(
         &mut self,
         key: &str,
         stage: &'static str,
@@ -256,7 +259,7 @@ impl List {
         };
         self.put(key, stage, expr, a.times(b), op, copies)
     }
-    fn add(
+    pub(super) fn add(
         &mut self,
         key: &str,
         stage: &'static str,
@@ -350,6 +353,9 @@ fn rsqrt_unit(l: &mut List, u: Rsqrt, f: &super::Formats, stage: &'static str) {
 /// operator that forms it. The RTL emitter sizes its wires by the same rules ([`Sized`]);
 /// `spanshade config --widths` prints this table; the bits cost model counts its operators.
 pub fn intermediates(cfg: &DatapathConfig) -> Vec<Intermediate> {
+    if cfg.method != Method::Quadratic {
+        return super::method_widths::intermediates(cfg);
+    }
     let f = &cfg.formats;
     let mut l = List(Vec::new());
     let (inp, r, h, coef, s, g, p, dt) = (
@@ -492,7 +498,15 @@ pub fn roms(cfg: &DatapathConfig) -> Vec<Rom> {
         entries: cfg.max_len.saturating_sub(1) as u64,
         width: cfg.formats[RegId::Dt].width() + 1,
     }];
-    if let Some(c) = cfg.h.coefficients() {
+    if cfg.method == Method::Recurrence {
+        v.push(Rom {
+            name: "atan",
+            what: "the CORDIC's atan(2^-i), i = 0 .. n-1, and π/2",
+            entries: crate::datapath::cordic_iters(cfg) as u64 + 1,
+            width: cfg.formats[RegId::Cz].width(),
+        });
+    }
+    if let (Method::Quadratic, Some(c)) = (cfg.method, cfg.h.coefficients()) {
         v.push(Rom {
             name: "coef",
             what: "the coefficients of h",

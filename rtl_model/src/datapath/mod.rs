@@ -115,8 +115,11 @@ mod adder;
 mod batch;
 mod cycle;
 mod iterate;
+mod nlerp;
 mod overflow;
+mod recurrence;
 mod regs;
+mod rsqrt_use;
 mod setup;
 mod setup64;
 mod setup_narrow;
@@ -126,10 +129,11 @@ pub use cycle::{
     next_state, CycleView, Inputs, NoObserver, Observer, Outputs, Simulator, StreamSummary,
 };
 pub use overflow::SpanOverflow;
-pub use regs::{IterRegs, Regs, SetupRegs};
+pub use recurrence::{cordic_iters, MAX_CORDIC_ITERS};
+pub use regs::{IterRegs, RecSetup, Regs, SetupRegs};
 pub use span::{SpanError, SpanInput, Vec3Raw};
 
-use crate::config::{ConfigError, DatapathConfig, HMethod, RegId, NREG};
+use crate::config::{ConfigError, DatapathConfig, HMethod, Method, RegId, NREG};
 use crate::fixed_point::{quantize_raw, Exact, Format, Fx, OverflowMode, Rounding};
 use crate::units::RsqrtUnit;
 
@@ -142,6 +146,30 @@ pub enum SetupStep {
     G,
     PQ,
     Diff,
+    /// nlerp: dt = ROM(len).
+    NlerpDt,
+    /// nlerp: Δ = q((Np − Nl)·dt).
+    NlerpDelta,
+    /// Recurrence: r and dt.
+    RecPrep,
+    /// Recurrence: 1 − r² and V = Np − r·Nl.
+    RecSin2,
+    /// Recurrence: 1/sinψ by the reciprocal square root.
+    RecIsin,
+    /// Recurrence: sinψ, and the vectoring CORDIC's start.
+    RecSinp,
+    /// Recurrence: vectoring CORDIC iteration i (z → ψ).
+    Vector(u32),
+    /// Recurrence: θ = ψ·dt, and the rotation CORDIC's start.
+    RecTheta,
+    /// Recurrence: rotation CORDIC iteration i ((x, y) → (cos θ, sin θ)).
+    Rotate(u32),
+    /// Recurrence: cos θ and sin θ from the CORDIC.
+    RecCosSin,
+    /// Recurrence: k = sin θ / sin ψ.
+    RecK,
+    /// Recurrence: pixel 1, N1 = c·Nl + k·V.
+    RecN1,
 }
 
 impl SetupStep {
@@ -152,6 +180,18 @@ impl SetupStep {
             SetupStep::G => "G",
             SetupStep::PQ => "PQ",
             SetupStep::Diff => "W0D",
+            SetupStep::NlerpDt => "dt",
+            SetupStep::NlerpDelta => "Dl",
+            SetupStep::RecPrep => "prep",
+            SetupStep::RecSin2 => "sin2",
+            SetupStep::RecIsin => "isin",
+            SetupStep::RecSinp => "sinp",
+            SetupStep::Vector(_) => "vector",
+            SetupStep::RecTheta => "th",
+            SetupStep::Rotate(_) => "rotate",
+            SetupStep::RecCosSin => "cossin",
+            SetupStep::RecK => "k",
+            SetupStep::RecN1 => "N1",
         }
     }
 }
@@ -172,6 +212,8 @@ pub struct Datapath {
     /// The fdiff loop's adders: N + W into N, W + D into W.
     add_nw: adder::Adder,
     add_wd: adder::Adder,
+    /// The recurrence's CORDIC constants (arctangent ROM, 1/gain), raw in their formats.
+    cordic: recurrence::Cordic,
     /// The batch driver's setup may run in checked `i64` (every format fits; see `setup64.rs`).
     setup64: bool,
     /// The batch driver's setup in unchecked `i64`, where the formats bound every
@@ -208,10 +250,19 @@ impl Datapath {
         let rsqrt = cfg
             .h
             .rsqrt()
+            .filter(|_| cfg.method == Method::Quadratic)
             .map(|u| RsqrtUnit::new(u, &cfg.formats, cfg.rounding, cfg.overflow));
-        let mut schedule = vec![SetupStep::Prep];
-        schedule.extend((0..cfg.h.steps()).map(SetupStep::H));
-        schedule.extend([SetupStep::G, SetupStep::PQ, SetupStep::Diff]);
+        let schedule = match cfg.method {
+            Method::Quadratic => {
+                let mut v = vec![SetupStep::Prep];
+                v.extend((0..cfg.h.steps()).map(SetupStep::H));
+                v.extend([SetupStep::G, SetupStep::PQ, SetupStep::Diff]);
+                v
+            }
+            Method::Nlerp => nlerp::schedule(),
+            Method::Recurrence => recurrence::schedule(&cfg),
+        };
+        let cordic = recurrence::Cordic::new(&cfg);
         let f = &cfg.formats;
         let (n, w, d) = (f[RegId::N], f[RegId::W], f[RegId::D]);
         let add_nw = adder::Adder::new(n, w, n, cfg.rounding, cfg.overflow);
@@ -227,13 +278,20 @@ impl Datapath {
             coef_overflows,
             rsqrt,
             schedule,
+            cordic,
             setup64: false,
             narrow: None,
             fdiff: iterate::FdiffLoop::Wide,
         };
         dp.fdiff = iterate::FdiffLoop::plan(&dp.cfg.formats, &dp.add_nw, &dp.add_wd, dp.rounding);
-        dp.setup64 = dp.setup_fits_i64() && setup_narrow::knows_h(&dp.cfg.h);
-        dp.narrow = setup_narrow::NarrowSetup::plan(&dp);
+        // the narrow setups are the quadratic's alone; the other methods take the general steps
+        let quadratic = dp.cfg.method == Method::Quadratic;
+        dp.setup64 = quadratic && dp.setup_fits_i64() && setup_narrow::knows_h(&dp.cfg.h);
+        dp.narrow = if quadratic {
+            setup_narrow::NarrowSetup::plan(&dp)
+        } else {
+            None
+        };
         Ok(dp)
     }
 

@@ -401,9 +401,9 @@ impl NarrowSetup {
             q: w(x.q),
             w0: w(x.w0),
             d: w(x.d),
-            // no rsqrt unit on this path (HPlan::of)
-            rs: Default::default(),
+            // no rsqrt unit on this path (HPlan::of), no other method's registers
             ovf,
+            ..SetupRegs::default()
         }
     }
 
