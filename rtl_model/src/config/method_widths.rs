@@ -41,16 +41,7 @@ pub fn intermediates(cfg: &DatapathConfig) -> Vec<Intermediate> {
             l.mul("nye", PIXEL, "L·ny (N exact)", lv, ny, 3);
         }
         Method::Recurrence => {
-            let prod = l.mul("rp", "prep", "Nl.c·Np.c (each component)", inp, inp, 3);
-            let two = l.add("rs2", "prep", "Nl.x·Np.x + Nl.y·Np.y", prod, prod, 1);
-            l.add(
-                "rs3",
-                "prep",
-                "r exact: the whole dot product",
-                two,
-                prod,
-                1,
-            );
+            l.r_dot_product(inp);
             let r = sz(cfg, RegId::R);
             let rr = l.mul("rr", "sin2", "r·r", r, r, 1);
             l.add(

@@ -225,6 +225,21 @@ pub const RTL_MAX_WIDTH: u32 = 128;
 pub(super) struct List(pub(super) Vec<Intermediate>);
 
 impl List {
+    /// r's exact value, the dot product Nl·Np, formed in the prep step by three multipliers and
+    /// two adders: the quadratic's and the recurrence's setup both start with it.
+    pub(super) fn r_dot_product(&mut self, inp: Sized) -> Sized {
+        let prod = self.mul("rp", "prep", "Nl.c·Np.c (each component)", inp, inp, 3);
+        let two = self.add("rs2", "prep", "Nl.x·Np.x + Nl.y·Np.y", prod, prod, 1);
+        self.add(
+            "rs3",
+            "prep",
+            "r exact: the whole dot product",
+            two,
+            prod,
+            1,
+        )
+    }
+
     pub(super) fn put(
         &mut self,
         key: &str,
@@ -368,16 +383,7 @@ pub fn intermediates(cfg: &DatapathConfig) -> Vec<Intermediate> {
         Sized::of(f[RegId::P]),
         Sized::of(f[RegId::Dt]),
     );
-    let prod = l.mul("rp", "prep", "Nl.c·Np.c (each component)", inp, inp, 3);
-    let two = l.add("rs2", "prep", "Nl.x·Np.x + Nl.y·Np.y", prod, prod, 1);
-    l.add(
-        "rs3",
-        "prep",
-        "r exact: the whole dot product",
-        two,
-        prod,
-        1,
-    );
+    l.r_dot_product(inp);
     l.add("se", "prep", "Nl + Np (S exact)", inp, inp, 3);
     if let Some(c) = cfg.h.coefficients() {
         let n = c.len() - 1;
