@@ -102,6 +102,33 @@ impl Coster {
         Ok(())
     }
 
+    /// Whether this model runs Yosys.
+    pub fn synthesizes(&self) -> bool {
+        self.model.flow().is_some()
+    }
+
+    /// The number that says whether a register's width is paid for at all (does widening it
+    /// change the cost?): a structural question the bits model answers for every model — it
+    /// counts exactly the registers and operators the RTL holds — without synthesizing one
+    /// design per register.
+    pub fn structural(&self, cfg: &DatapathConfig) -> u64 {
+        crate::sweep::cost::cost_bits(cfg)
+    }
+
+    /// The cost that ranks uniform designs (`--frac F` everywhere) against each other: the
+    /// bits cost under every model. A uniform design one fraction bit wider holds every
+    /// register and operator of the narrower one, one bit wider, so its area is larger under
+    /// any of the models; the cheapest uniform design meeting a target is the narrowest that
+    /// does, and a synthesized model only needs to synthesize that one (not 40 designs up to
+    /// `--frac 40`, whose runs take hours). (`tests/area_cli.rs` checks the answer against
+    /// its next wider neighbour by synthesis.)
+    pub fn uniform_rank(&self, cfg: &DatapathConfig) -> anyhow::Result<u64> {
+        if self.synthesizes() {
+            self.check(cfg)?;
+        }
+        Ok(crate::sweep::cost::cost_bits(cfg))
+    }
+
     /// The cost of `cfg`.
     pub fn cost(&self, cfg: &DatapathConfig) -> anyhow::Result<u64> {
         let Some(flow) = self.model.flow() else {

@@ -315,3 +315,168 @@ fn optimize_cost_gates_refuses_exact_h_and_reports_a_failing_run() {
                 .and(predicate::str::contains("panicked").not()),
         );
 }
+
+/// The `gates` cells of a design point by `rtl --area --flow gates` (its total row, or its one
+/// module's row).
+fn gates_of(design: &[&str], cache: &Path) -> u64 {
+    let o = cmd()
+        .arg("rtl")
+        .args(design)
+        .args([
+            "--area",
+            "--flow",
+            "gates",
+            "--format",
+            "json",
+            "--cache-dir",
+        ])
+        .arg(cache)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let rows: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let rows = rows.as_array().unwrap();
+    assert!(
+        rows.iter().all(|r| r["flow"] == "gates"),
+        "--flow gates alone"
+    );
+    let total = rows
+        .iter()
+        .find(|r| r["stage"] == "total")
+        .or_else(|| (rows.len() == 1).then(|| &rows[0]))
+        .expect("a total row");
+    total["cells"].as_u64().unwrap()
+}
+
+/// One fraction bit more (and one bit wider, so the integer bits stay): `s8f6` -> `s9f7`.
+fn one_frac_bit_wider(fmt: &str) -> String {
+    let (sign, rest) = fmt.split_at(1);
+    let (w, f) = rest.split_once('f').unwrap();
+    let (w, f): (u32, u32) = (w.parse().unwrap(), f.parse().unwrap());
+    format!("{sign}{}f{}", w + 1, f + 1)
+}
+
+/// `optimize --cost gates` on a tiny space (every register at `--frac 4` but N, max_len 4):
+/// the answer's cost is in synthesized cells, an independent synthesis of the written design
+/// gets the same number, and the design with N one fraction bit wider (the descent's last
+/// step back) is no cheaper by gates.
+#[test]
+fn optimize_cost_gates_reports_synthesized_cells_no_worse_than_a_wider_neighbour() {
+    if !require_tools(&["yosys"]) {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let cache = dir.path().join("cache");
+    let toml = dir.path().join("answer.toml");
+    let o = cmd()
+        .args([
+            "optimize",
+            "--cost",
+            "gates",
+            "--h",
+            "cheb2",
+            "--frac",
+            "4",
+            "--free",
+            "N",
+            "--max-len",
+            "4",
+            "--spans",
+            "20",
+            "--target-lsb8",
+            "40",
+            "--format",
+            "json",
+            "--quiet",
+            "--output",
+        ])
+        .arg(&toml)
+        .arg("--cache-dir")
+        .arg(&cache)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let s = &doc["summary"];
+    assert_eq!(s["cost_model"], "gates", "{s}");
+    let cost = s["cost"].as_u64().unwrap();
+    let start = s["start_cost"].as_u64().unwrap();
+    assert!(cost > 0 && cost <= start, "answer {cost} vs start {start}");
+    let n = doc["registers"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["register"] == "N")
+        .expect("an N row")["format"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let t = toml.to_str().unwrap();
+    let fresh = dir.path().join("fresh");
+    assert_eq!(
+        gates_of(&["--config", t], &fresh),
+        cost,
+        "an independent synthesis of the answer gets the reported cells"
+    );
+    let wider = format!("N={}", one_frac_bit_wider(&n));
+    let alt = gates_of(&["--config", t, "--fmt", &wider], &cache);
+    assert!(
+        alt >= cost,
+        "--fmt {wider}: {alt} gates < the answer's {cost}"
+    );
+}
+
+#[test]
+fn the_yosys_timeout_and_the_flows_are_validated_flags() {
+    for (args, needle) in [
+        (&["--yosys-timeout", "0"][..], "--yosys-timeout"),
+        (&["--flow", "asic"][..], "--flow"),
+    ] {
+        cmd().args(TINY).args(args).assert().code(2).stderr(
+            predicate::str::contains(needle).and(predicate::str::contains("panicked").not()),
+        );
+    }
+}
+
+/// `--quiet` drops the progress and the notes, never a result: the sweep's answer and its
+/// bits-vs-synthesis report stay (on stderr beside CSV), and optimize's summary too.
+#[test]
+fn quiet_keeps_the_requested_reports() {
+    if !require_tools(&["yosys"]) {
+        return;
+    }
+    let cache = tempfile::tempdir().unwrap();
+    let o = cmd()
+        .args(SWEEP)
+        .arg("--quiet")
+        .arg("--cache-dir")
+        .arg(cache.path())
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(
+        err.contains("bits vs gates: Spearman rank correlation")
+            && err.contains("cheapest meeting the target"),
+        "{err}"
+    );
+    assert!(!err.contains("synthesizing"), "a note under --quiet: {err}");
+    let o = cmd()
+        .args([
+            "optimize",
+            "--h",
+            "exact",
+            "--max-len",
+            "32",
+            "--spans",
+            "200",
+            "--format",
+            "csv",
+            "--quiet",
+        ])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(err.contains("target: ") && err.contains("cost: "), "{err}");
+}

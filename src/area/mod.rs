@@ -17,15 +17,20 @@ pub use settings::SynthArgs;
 /// The cells of one stage module.
 #[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
 pub struct StageCells {
-    /// `setup`, `iteration`, or `control` (the top: handshake, counters, dt ROM).
+    /// The module's `rtl_model::back::Module::stage`: `setup`, `iteration`, `rsqrt`, `top`
+    /// (the top only wires the stages together), or `datapath` (a single-module RTL).
     pub stage: String,
     pub module: String,
     /// Flip-flop cells (one per register bit).
     pub registers: u64,
-    /// Every other cell (`lut`: LUT4 and carry cells).
+    /// Every other cell (`lut`: LUT4, carry and block-RAM cells).
     pub logic: u64,
     /// `lut`: SB_LUT4 cells alone.
     pub luts: Option<u64>,
+    /// `lut`: SB_CARRY cells alone.
+    pub carries: Option<u64>,
+    /// `lut`: SB_RAM40_4K block RAMs alone.
+    pub brams: Option<u64>,
 }
 
 /// The area of one design point under one flow.
@@ -71,15 +76,22 @@ impl Area {
                 .map(|(_, n)| n)
                 .sum();
             let all: u64 = m.cells.values().sum();
-            let luts = flow
-                .unit_cell()
-                .map(|u| m.cells.get(u).copied().unwrap_or(0));
+            let count = |c: Option<&str>| c.map(|u| m.cells.get(u).copied().unwrap_or(0));
+            let brams = (flow == Flow::Lut).then(|| {
+                m.cells
+                    .iter()
+                    .filter(|(t, _)| flow.is_ram(t))
+                    .map(|(_, n)| n)
+                    .sum()
+            });
             stages.push(StageCells {
                 stage,
                 module: m.module.clone(),
                 registers,
                 logic: all - registers,
-                luts,
+                luts: count(flow.unit_cell()),
+                carries: count(flow.carry_cell()),
+                brams,
             });
         }
         // in the emitter's module order

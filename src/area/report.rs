@@ -1,46 +1,67 @@
 //! `rtl --area`'s rows: the cells of every stage module under each flow, with the flow and
 //! the Yosys version they came from.
 
-use super::{area, Area, SynthArgs};
+use super::{area, Area, StageCells, SynthArgs};
 use crate::toolchain::yosys::Flow;
 use rayon::prelude::*;
 use rtl_model::config::DatapathConfig;
 
-/// One row: one stage module under one flow, or a flow's total (`stage` = `total`).
+/// One row: one stage module under one flow, or a flow's total (`stage` = `total`, module
+/// empty). The field names are the CSV/JSON columns: stable.
 #[derive(Clone, Debug, serde::Serialize)]
 pub struct AreaRow {
     pub flow: &'static str,
+    /// The module's stage (`setup`, `iteration`, `rsqrt`, `top`, `datapath`) or `total`.
     pub stage: String,
     pub module: String,
     /// Flip-flop cells.
     pub registers: u64,
-    /// Every other cell (gates; or LUT4 + carry cells).
+    /// Every other cell (gates; or LUT4 + carry + block-RAM cells).
     pub logic: u64,
-    /// `lut` flow: the LUT4 cells among `logic`.
+    /// `lut` flow: the SB_LUT4 cells among `logic`.
     pub luts: Option<u64>,
+    /// `lut` flow: the SB_CARRY cells among `logic`.
+    pub carries: Option<u64>,
+    /// `lut` flow: the SB_RAM40_4K block RAMs among `logic`.
+    pub brams: Option<u64>,
+    /// registers + logic.
     pub cells: u64,
     pub yosys: String,
 }
 
+fn sum(v: &[StageCells], f: impl Fn(&StageCells) -> Option<u64>) -> Option<u64> {
+    v.iter().map(f).sum()
+}
+
 fn rows_of(a: &Area) -> Vec<AreaRow> {
-    let row = |stage: &str, module: &str, registers: u64, logic: u64, luts: Option<u64>| AreaRow {
+    let row = |stage: &str, module: &str, s: &StageCells| AreaRow {
         flow: a.flow.name(),
         stage: stage.to_string(),
         module: module.to_string(),
-        registers,
-        logic,
-        luts,
-        cells: registers + logic,
+        registers: s.registers,
+        logic: s.logic,
+        luts: s.luts,
+        carries: s.carries,
+        brams: s.brams,
+        cells: s.registers + s.logic,
         yosys: a.yosys.clone(),
     };
     let mut v: Vec<AreaRow> = a
         .stages
         .iter()
-        .map(|s| row(&s.stage, &s.module, s.registers, s.logic, s.luts))
+        .map(|s| row(&s.stage, &s.module, s))
         .collect();
     if a.stages.len() > 1 {
-        let luts = (a.flow == Flow::Lut).then(|| a.cost());
-        v.push(row("total", "", a.registers(), a.logic(), luts));
+        let total = StageCells {
+            stage: "total".into(),
+            module: String::new(),
+            registers: a.registers(),
+            logic: a.logic(),
+            luts: sum(&a.stages, |s| s.luts),
+            carries: sum(&a.stages, |s| s.carries),
+            brams: sum(&a.stages, |s| s.brams),
+        };
+        v.push(row("total", "", &total));
     }
     v
 }

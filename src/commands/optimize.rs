@@ -53,7 +53,8 @@ pub struct OptimizeArgs {
     pub format: OutputFormat,
     #[command(flatten)]
     pub pool: PoolArgs,
-    /// No progress bar and no summary on stderr.
+    /// No progress bar. The summary (cost, target, validation) is a result and stays: on
+    /// stderr with CSV, in the table or JSON otherwise.
     #[arg(long, short = 'q')]
     pub quiet: bool,
 }
@@ -209,7 +210,7 @@ pub fn run(a: OptimizeArgs) -> anyhow::Result<()> {
         write_file(p, "--output", file.as_bytes())?;
     }
     print(&bytes)?;
-    if a.format == OutputFormat::Csv && !a.quiet {
+    if a.format == OutputFormat::Csv {
         note_raw(&text);
     }
     Ok(())
@@ -250,13 +251,14 @@ fn summary_text(s: &Summary) -> String {
         s.target, s.h, s.iter, s.rounding, s.overflow, s.cost_model
     );
     t += &format!(
-        "cost: {} bits, {}% below the cheapest uniform design (--frac {}: {} bits); search started at --frac {} ({} bits with integer bits from ranges)\n",
+        "cost: {} {u}, {}% below the cheapest uniform design (--frac {}: {} {u}); search started at --frac {} ({} {u} with integer bits from ranges)\n",
         s.cost,
         h(s.saving_pct),
         s.uniform_frac,
         s.uniform_cost,
         s.floor_frac,
-        s.start_cost
+        s.start_cost,
+        u = s.cost_model
     );
     t += &format!(
         "max error: search {} levels ({} deg), validation {} levels ({} deg); analytic bound {}; error floor (float algorithm) {}\n",

@@ -27,6 +27,10 @@ pub struct RtlArgs {
     /// Output format of --area.
     #[arg(long, value_enum, default_value_t = OutputFormat::Table, requires = "area")]
     pub format: OutputFormat,
+    /// Synthesis flows of --area, a comma list (gates: generic two-input gates; lut: iCE40).
+    #[arg(long, value_enum, value_delimiter = ',', default_values_t = Flow::ALL,
+          requires = "area")]
+    pub flow: Vec<Flow>,
     #[command(flatten)]
     pub synth: SynthArgs,
 }
@@ -44,8 +48,10 @@ pub fn run(a: RtlArgs) -> anyhow::Result<()> {
         ));
     }
     if a.area {
-        let rows = report::area_rows(&cfg, &Flow::ALL, &a.synth)?;
-        for n in report::flow_notes(&Flow::ALL) {
+        let mut flows = a.flow.clone();
+        flows.dedup();
+        let rows = report::area_rows(&cfg, &flows, &a.synth)?;
+        for n in report::flow_notes(&flows) {
             crate::output::stdout::note(&n);
         }
         super::print_bytes(&render(a.format, &rows)?)?;

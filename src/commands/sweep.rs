@@ -82,7 +82,8 @@ pub struct SweepArgs {
     pub plot: Option<PathBuf>,
     #[command(flatten)]
     pub pool: PoolArgs,
-    /// No progress bar.
+    /// No progress bar and no notes; the answer (the cheapest point, the Pareto front and,
+    /// under --cost gates|lut, how well bits predicts it) is still printed.
     #[arg(long, short = 'q')]
     pub quiet: bool,
     /// Evaluate only the K-th of N deterministic slices of the design points (1 <= K <= N), for
@@ -395,13 +396,13 @@ fn execute(a: &SweepArgs, plan: &SweepPlan) -> anyhow::Result<()> {
     match partial.out {
         Some(out) => {
             out.finish_with(|w| write(w))?;
-            if !a.quiet {
-                note_raw(&ans);
-            }
+            note_raw(&ans);
         }
         None => stream(write)?,
     }
-    if a.format != OutputFormat::Table && a.output.is_none() && !a.quiet {
+    // The answer (and --cost's bits-vs-synthesis report) is a result, not a note: --quiet
+    // keeps it (with CSV or JSON on stdout it goes to stderr, beside the data).
+    if a.format != OutputFormat::Table && a.output.is_none() {
         note_raw(&ans);
     }
     if let Some(p) = &a.plot {

@@ -88,7 +88,7 @@ pub fn sized_registers(
     coster: &Coster,
 ) -> anyhow::Result<Vec<RegId>> {
     let ranges = value_ranges(cfg, env, max_angle_deg, cfg.max_len);
-    let base = coster.cost(cfg)?;
+    let base = coster.structural(cfg);
     let mut out = Vec::new();
     for r in REGISTERS
         .iter()
@@ -109,7 +109,7 @@ pub fn sized_registers(
             Ok(g) => c.formats.set(r, g),
             Err(_) => continue,
         }
-        if coster.cost(&c)? != base {
+        if coster.structural(&c) != base {
             out.push(r);
         }
     }

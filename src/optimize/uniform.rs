@@ -71,16 +71,21 @@ pub fn scan(
             let stats = measure(&cfg, w)?;
             Ok(UniformPoint {
                 frac,
-                cost: coster.cost(&cfg)?,
+                cost: coster.uniform_rank(&cfg)?,
                 cfg,
                 stats,
             })
         })
         .collect::<anyhow::Result<_>>()?;
     let ok = |p: &UniformPoint| meets(target, &p.stats);
+    let mut points = points;
     let answer = (0..points.len())
         .filter(|&i| ok(&points[i]))
         .min_by_key(|&i| (points[i].cost, points[i].frac));
+    // Under a synthesized cost only the answer is synthesized (see Coster::uniform_rank).
+    if let Some(i) = answer {
+        points[i].cost = coster.cost(&points[i].cfg)?;
+    }
     let floor_m = metric(target, &floor);
     let on_floor = (0..points.len())
         .find(|&i| {

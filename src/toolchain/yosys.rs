@@ -1,7 +1,7 @@
 //! Running Yosys on Verilog text and reading its cell counts.
 //!
 //! The whole run is one script fed on stdin: the Verilog sources inlined as here-documents
-//! (`read_verilog <<EOF`), then the flow's commands, then `tee -o /dev/stdout stat -json`, so
+//! (`read_verilog <<EOF`), then the flow's commands, then `tee -q -o /dev/stdout stat -json`, so
 //! nothing is written to disk and the counts come back as JSON (`stat -json`, Yosys ≥ 0.10),
 //! never scraped from the text report. A run that fails, times out or prints no counts is an
 //! error carrying the last lines of its log; it is never read as zero area.
@@ -17,12 +17,12 @@ use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 /// A synthesis flow.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, clap::ValueEnum)]
 #[serde(rename_all = "lowercase")]
 pub enum Flow {
     /// Generic two-input gates: `synth -noabc` then `abc -fast -g AND,NAND,OR,NOR,XOR,XNOR,MUX`.
     Gates,
-    /// Lattice iCE40: `synth_ice40` (SB_LUT4, SB_CARRY, SB_DFF*).
+    /// Lattice iCE40: `synth_ice40 -noflatten` (SB_LUT4, SB_CARRY, SB_DFF*, SB_RAM40_4K).
     Lut,
 }
 
@@ -43,14 +43,22 @@ impl Flow {
     ///   and MUX (plus NOT) with `-fast`: the default ABC script takes 15–25× longer on these
     ///   multiplier-heavy designs for ~15 % fewer gates, which would make a sweep impractical.
     ///   Flip-flops stay `$_DFF*`/`$_SDFF*` cells, one per register bit.
-    /// * `lut`: `synth_ice40 -top TOP -noflatten`: 4-input LUTs (`SB_LUT4`), carry cells
-    ///   (`SB_CARRY`) and flip-flops (`SB_DFF*`), no DSPs.
+    /// * `lut`: `synth_ice40 -top TOP -noflatten -run :check; hierarchy -check`: 4-input LUTs
+    ///   (`SB_LUT4`), carry cells (`SB_CARRY`), flip-flops (`SB_DFF*`) and block RAMs
+    ///   (`SB_RAM40_4K`, which the dt ROM maps into), no DSPs. `-run :check` stops before
+    ///   the script's last label, `check`, whose first pass `autoname` only renames cells but
+    ///   took 54 % of the run (52.9 of 87 s CPU on the default design point, 1.6 GB of memory);
+    ///   the label's other pass, `hierarchy -check`, is run after it. The cell counts are the
+    ///   same with and without `autoname` (measured on the default point: 17 376 LUT4s,
+    ///   1 236 carries, 752 flip-flops, 2 block RAMs either way).
     pub fn commands(self, top: &str) -> String {
         match self {
             Flow::Gates => format!(
                 "synth -top {top} -noabc\nabc -fast -g AND,NAND,OR,NOR,XOR,XNOR,MUX\nopt_clean\n"
             ),
-            Flow::Lut => format!("synth_ice40 -top {top} -noflatten\n"),
+            Flow::Lut => {
+                format!("synth_ice40 -top {top} -noflatten -run :check\nhierarchy -check\n")
+            }
         }
     }
 
@@ -70,6 +78,23 @@ impl Flow {
         match self {
             Flow::Gates => None,
             Flow::Lut => Some("SB_LUT4"),
+        }
+    }
+
+    /// The flow's carry cell type, if it has one (`lut`: SB_CARRY).
+    pub fn carry_cell(self) -> Option<&'static str> {
+        match self {
+            Flow::Gates => None,
+            Flow::Lut => Some("SB_CARRY"),
+        }
+    }
+
+    /// Whether a cell of this type is a block RAM (`lut`: SB_RAM40_4K*).
+    pub fn is_ram(self, cell: &str) -> bool {
+        let c = cell.trim_start_matches('\\');
+        match self {
+            Flow::Gates => false,
+            Flow::Lut => c.starts_with("SB_RAM40_4K"),
         }
     }
 }
@@ -147,7 +172,9 @@ pub fn run_script(
     let yosys = super::find("yosys")?;
     let version = super::version("yosys")?;
     let mut child = Command::new(&yosys)
-        .args(["-q", "-s", "-"])
+        // `-v 2`: quiet but for the headers of passes up to depth 2 (on stderr), so that the
+        // log of a run that fails or times out ends with the pass it was in.
+        .args(["-v", "2", "-s", "-"])
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
