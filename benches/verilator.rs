@@ -81,7 +81,7 @@ fn main() -> anyhow::Result<()> {
         .arg("-Mdir")
         .arg(&obj)
         .arg(&harness)
-        .arg(rtl.join(spanshade::rtl::VERILOG))
+        .args(spanshade::rtl::sources(&rtl, &dp)?)
         .output()?;
     if !o.status.success() {
         anyhow::bail!(

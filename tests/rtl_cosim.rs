@@ -136,16 +136,23 @@ fn verilator_lint_is_clean_but_for_the_readme_waivers() {
         .collect();
     for set in golden_sets() {
         let dp = datapath(&set);
-        let Ok(v) = rtl_model::back::verilog(&dp) else {
+        let Ok(modules) = rtl_model::back::modules(&dp) else {
             continue;
         };
+        // every module's file, linted together under the top
         let tmp = tempfile::tempdir().unwrap();
-        let file = tmp.path().join("spanshade_dp.v");
-        std::fs::write(&file, v).unwrap();
-        let issues = toolchain::verilator_lint(&file, &waived).unwrap();
+        let mut files = Vec::new();
+        for m in &modules {
+            let file = tmp.path().join(m.file);
+            std::fs::write(&file, &m.text).unwrap();
+            files.push(file);
+        }
+        assert!(modules.len() >= 3, "{}: one module per stage", set.display());
+        let top = rtl_model::back::TOP;
+        let issues = toolchain::verilator_lint(&files, top, &waived).unwrap();
         assert!(issues.is_empty(), "{}: {issues:#?}", set.display());
         // the waiver is needed, and the README says why
-        let all = toolchain::verilator_lint(&file, &[]).unwrap();
+        let all = toolchain::verilator_lint(&files, top, &[]).unwrap();
         assert!(
             all.iter()
                 .all(|l| waived.iter().any(|w| l.contains(w)) || l.contains("Exiting")),
@@ -154,6 +161,13 @@ fn verilator_lint_is_clean_but_for_the_readme_waivers() {
         let readme = rtl_model::back::readme(&dp, "x");
         for w in &waived {
             assert!(readme.contains(w));
+        }
+        for m in &modules {
+            assert!(
+                readme.contains(&format!("| `{}` | `{}` | {} |", m.file, m.name, m.stage)),
+                "the README lists {}",
+                m.file
+            );
         }
     }
 }

@@ -28,9 +28,14 @@ fn run_mutant(set: &Path, m: Mutation) -> toolchain::Verdict {
             sources.push(tmp.path().join(name));
         }
     }
-    // a small change: the mutant differs from the clean RTL in few lines
-    let (a, b) = (&clean[0].1, &std::fs::read_to_string(&sources[0]).unwrap());
-    let changed = a.lines().zip(b.lines()).filter(|(x, y)| x != y).count();
+    // a small change: the mutant differs from the clean RTL in few lines (of its modules)
+    let mutant = spanshade::rtl::texts(&dp, Some(m)).unwrap();
+    let changed: usize = clean
+        .iter()
+        .zip(&mutant)
+        .filter(|((n, _), _)| n.ends_with(".v"))
+        .map(|((_, a), (_, b))| a.lines().zip(b.lines()).filter(|(x, y)| x != y).count())
+        .sum();
     assert!(changed > 0, "{m:?} changed nothing");
     let sim = tmp.path().join("sim");
     toolchain::icarus_compile(&sources, &sim).unwrap();

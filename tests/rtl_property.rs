@@ -217,8 +217,13 @@ fn one_point(dp: &Datapath, seed: u64, lint: bool) -> Result<bool, String> {
             .iter()
             .map(|(w, _)| *w)
             .collect();
-        let issues =
-            toolchain::verilator_lint(&sources[0], &waived).map_err(|e| format!("{e:#}"))?;
+        let modules: Vec<std::path::PathBuf> = sources
+            .iter()
+            .filter(|p| !p.ends_with(spanshade::rtl::TESTBENCH))
+            .cloned()
+            .collect();
+        let issues = toolchain::verilator_lint(&modules, rtl_model::back::TOP, &waived)
+            .map_err(|e| format!("{e:#}"))?;
         if !issues.is_empty() {
             return Err(format!("verilator: {issues:#?}"));
         }

@@ -13,7 +13,8 @@ use std::path::PathBuf;
 pub struct RtlArgs {
     #[command(flatten)]
     pub design: DesignArgs,
-    /// Folder to write spanshade_dp.v, tb_spanshade_dp.v, README.md and design.toml into
+    /// Folder to write the Verilog (one file per module, top spanshade_dp.v), tb_spanshade_dp.v,
+    /// README.md and design.toml into
     /// (created if needed; refused if it holds anything, unless --force).
     #[arg(long, value_name = "DIR", required_unless_present = "area")]
     pub out: Option<PathBuf>,

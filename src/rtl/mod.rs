@@ -1,5 +1,6 @@
-//! An RTL folder: the Verilog of a design point, its testbench, its README and the design
-//! point itself, written from `rtl_model::back`'s text.
+//! An RTL folder: the Verilog of a design point (one file per module of
+//! `rtl_model::back::modules`), its testbench, its README and the design point itself, written
+//! from `rtl_model::back`'s text.
 
 use crate::golden::design_sha256;
 use crate::output::file::{create_dir_all, write_file};
@@ -8,25 +9,26 @@ use rtl_model::back::{self, Mutation};
 use rtl_model::Datapath;
 use std::path::{Path, PathBuf};
 
-/// The files of an RTL folder.
-pub const VERILOG: &str = "spanshade_dp.v";
+/// The files of an RTL folder besides the modules' (`rtl_model::back::Module::file`).
 pub const TESTBENCH: &str = "tb_spanshade_dp.v";
 pub const README: &str = "README.md";
 pub const DESIGN: &str = "design.toml";
 
-/// The texts of an RTL folder (the Verilog with one fault in it, if `mutation`).
+/// The texts of an RTL folder (the Verilog with one fault in it, if `mutation`): every
+/// module's file (top last), then the testbench, the README and the design point.
 pub fn texts(
     dp: &Datapath,
     mutation: Option<Mutation>,
 ) -> anyhow::Result<Vec<(&'static str, String)>> {
     let digest = design_sha256(dp.config());
-    let v = match mutation {
-        None => back::verilog(dp),
-        Some(m) => back::verilog_mutant(dp, m),
+    let modules = match mutation {
+        None => back::modules(dp),
+        Some(m) => back::modules_mutant(dp, m),
     }
     .map_err(|e| anyhow!("{e}"))?;
-    Ok(vec![
-        (VERILOG, v),
+    let mut files: Vec<(&'static str, String)> =
+        modules.into_iter().map(|m| (m.file, m.text)).collect();
+    files.extend([
         (TESTBENCH, back::testbench(dp, &digest)),
         (README, back::readme(dp, &digest)),
         (
@@ -36,11 +38,22 @@ pub fn texts(
                 dp.config().to_toml_string()
             ),
         ),
-    ])
+    ]);
+    Ok(files)
+}
+
+/// The Verilog sources of an RTL folder written by [`write_rtl`]: every module's file, top
+/// last (no testbench), for simulators and synthesis.
+pub fn sources(dir: &Path, dp: &Datapath) -> anyhow::Result<Vec<PathBuf>> {
+    Ok(back::modules(dp)
+        .map_err(|e| anyhow!("{e}"))?
+        .iter()
+        .map(|m| dir.join(m.file))
+        .collect())
 }
 
 /// Write the RTL folder of `dp` into `dir` (created if needed). A folder that holds other
-/// entries is refused unless `force` (then the four files are replaced, nothing else touched).
+/// entries is refused unless `force` (then the RTL's files are replaced, nothing else touched).
 /// `flag` names the option the folder came from, for errors.
 pub fn write_rtl(
     dir: &Path,

@@ -108,16 +108,17 @@ pub fn icarus_run(sim: &Path, golden: &Path) -> anyhow::Result<Verdict> {
     })
 }
 
-/// `verilator --lint-only -Wall` on `file`, with the warnings `waived` turned off: the
-/// remaining warnings and errors, one per line (empty when clean).
-pub fn verilator_lint(file: &Path, waived: &[&str]) -> anyhow::Result<Vec<String>> {
+/// `verilator --lint-only -Wall --top-module TOP` on `files` (linted together), with the
+/// warnings `waived` turned off: the remaining warnings and errors, one per line (empty when
+/// clean).
+pub fn verilator_lint(files: &[PathBuf], top: &str, waived: &[&str]) -> anyhow::Result<Vec<String>> {
     let verilator = find("verilator")?;
     let mut cmd = Command::new(verilator);
-    cmd.arg("--lint-only").arg("-Wall");
+    cmd.arg("--lint-only").arg("-Wall").arg("--top-module").arg(top);
     for w in waived {
         cmd.arg(format!("-Wno-{w}"));
     }
-    let r = run(cmd.arg(file), "verilator")?;
+    let r = run(cmd.args(files), "verilator")?;
     let issues: Vec<String> = r
         .stderr
         .lines()

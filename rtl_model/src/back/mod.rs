@@ -5,8 +5,11 @@
 //! This module returns text; writing it to files, and running simulators on it, belongs to the
 //! caller.
 
+mod bank;
 mod net;
 mod readme;
+mod stage_iter;
+mod stage_setup;
 mod testbench;
 mod verilog;
 
@@ -17,8 +20,15 @@ pub use verilog::{verilog, verilog_mutant, Mutation};
 use crate::config::{HMethod, RTL_MAX_WIDTH};
 use crate::Datapath;
 
-/// The top module of the RTL.
+/// The top module of the RTL: the unit's ports; it instantiates the stages and holds no logic.
 pub const TOP: &str = "spanshade_dp";
+/// The setup stage's module: input latch, setup schedule, setup bank (= shadow bank).
+pub const SETUP: &str = "spanshade_setup";
+/// The iteration stage's module: iteration bank, per-pixel arithmetic, the outputs.
+pub const ITER: &str = "spanshade_iter";
+/// Instance names in the top (the testbench reads the setup bank as `dut.u_setup.s_<word>`).
+pub const SETUP_INSTANCE: &str = "u_setup";
+pub const ITER_INSTANCE: &str = "u_iter";
 
 /// One module of the RTL, one file each.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -27,20 +37,59 @@ pub struct Module {
     pub file: &'static str,
     /// Its Verilog module name.
     pub name: &'static str,
-    /// The part of the datapath it holds, for area reports (`setup`, `iteration`, `control`;
-    /// `datapath` for a module that holds all of them).
+    /// The part of the datapath it holds, for area reports: `setup`, `iteration`, or `top`
+    /// (the top only connects the stages).
     pub stage: &'static str,
     pub text: String,
 }
 
+/// A module of the layout, before its text: file, name, stage and what it holds (for the
+/// generated README).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ModuleInfo {
+    pub file: &'static str,
+    pub name: &'static str,
+    pub stage: &'static str,
+    pub what: &'static str,
+}
+
+/// The modules of `dp`'s RTL, top last: their files, names and stages (stable: area reports
+/// name them).
+pub fn layout(_dp: &Datapath) -> Vec<ModuleInfo> {
+    vec![
+        ModuleInfo {
+            file: "spanshade_setup.v",
+            name: SETUP,
+            stage: "setup",
+            what: "the input latch, the setup step counter, the setup bank `s_*` (which is also \
+                   the shadow bank), the dt ROM and the coefficient constants, every setup step's \
+                   arithmetic, `in_ready`",
+        },
+        ModuleInfo {
+            file: "spanshade_iter.v",
+            name: ITER,
+            stage: "iteration",
+            what: "the iteration bank `it_*`, the pixel counter, the per-pixel arithmetic, \
+                   `load` (taking the shadow bank) and the unit's outputs",
+        },
+        ModuleInfo {
+            file: "spanshade_dp.v",
+            name: TOP,
+            stage: "top",
+            what: "the unit's ports; instantiates `spanshade_setup` (`u_setup`) and \
+                   `spanshade_iter` (`u_iter`) and connects them; no logic",
+        },
+    ]
+}
+
 /// Every module of `dp`'s RTL, top last.
 pub fn modules(dp: &Datapath) -> Result<Vec<Module>, RtlError> {
-    Ok(vec![Module {
-        file: "spanshade_dp.v",
-        name: TOP,
-        stage: "datapath",
-        text: verilog(dp)?,
-    }])
+    verilog::stage_modules(dp, None)
+}
+
+/// [`modules`] with one fault in them (the mutation check).
+pub fn modules_mutant(dp: &Datapath, m: Mutation) -> Result<Vec<Module>, RtlError> {
+    verilog::stage_modules(dp, Some(m))
 }
 
 /// The largest `max_len` the RTL takes: the dt ROM is a case table with one entry per length.
