@@ -48,6 +48,11 @@ fn area_counts_cells_per_flow_and_caches_them() {
         assert!(!r.is_empty(), "no {flow} rows");
         for row in r {
             assert!(row["yosys"].as_str().unwrap().starts_with("Yosys"));
+            if row["stage"] == "top" {
+                // the top only connects the stages (rtl_model::back): no cells of its own
+                assert_eq!(row["cells"].as_u64(), Some(0), "{row}");
+                continue;
+            }
             assert!(row["registers"].as_u64().unwrap() > 50, "{row}");
             assert!(row["logic"].as_u64().unwrap() > row["registers"].as_u64().unwrap());
         }

@@ -20,6 +20,8 @@ fn rtl_writes_its_folder_and_refuses_a_full_one_unless_forced() {
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     for f in [
+        "spanshade_setup.v",
+        "spanshade_iter.v",
         "spanshade_dp.v",
         "tb_spanshade_dp.v",
         "README.md",
