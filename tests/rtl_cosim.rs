@@ -147,7 +147,11 @@ fn verilator_lint_is_clean_but_for_the_readme_waivers() {
             std::fs::write(&file, &m.text).unwrap();
             files.push(file);
         }
-        assert!(modules.len() >= 3, "{}: one module per stage", set.display());
+        assert!(
+            modules.len() >= 3,
+            "{}: one module per stage",
+            set.display()
+        );
         let top = rtl_model::back::TOP;
         let issues = toolchain::verilator_lint(&files, top, &waived).unwrap();
         assert!(issues.is_empty(), "{}: {issues:#?}", set.display());

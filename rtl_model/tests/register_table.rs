@@ -301,8 +301,8 @@ fn the_rtl_emitter_holds_every_register_of_the_table() {
             );
             if let Golden::Setup { .. } = r.golden {
                 let s = r.rtl.setup.unwrap().names[0];
-                let word = r.component_names(&format!("dut.{}.s_{s}", back::SETUP_INSTANCE))[0]
-                    .clone();
+                let word =
+                    r.component_names(&format!("dut.{}.s_{s}", back::SETUP_INSTANCE))[0].clone();
                 assert!(
                     tb.contains(&format!("], {word});")),
                     "the testbench compares {word}"

@@ -111,10 +111,17 @@ pub fn icarus_run(sim: &Path, golden: &Path) -> anyhow::Result<Verdict> {
 /// `verilator --lint-only -Wall --top-module TOP` on `files` (linted together), with the
 /// warnings `waived` turned off: the remaining warnings and errors, one per line (empty when
 /// clean).
-pub fn verilator_lint(files: &[PathBuf], top: &str, waived: &[&str]) -> anyhow::Result<Vec<String>> {
+pub fn verilator_lint(
+    files: &[PathBuf],
+    top: &str,
+    waived: &[&str],
+) -> anyhow::Result<Vec<String>> {
     let verilator = find("verilator")?;
     let mut cmd = Command::new(verilator);
-    cmd.arg("--lint-only").arg("-Wall").arg("--top-module").arg(top);
+    cmd.arg("--lint-only")
+        .arg("-Wall")
+        .arg("--top-module")
+        .arg(top);
     for w in waived {
         cmd.arg(format!("-Wno-{w}"));
     }

@@ -63,9 +63,6 @@ mod tests {
             t,
             "wire [13:0] hx_g_x = load ? bank_g_x : it_g_x;  // v_s_g_x s_gx\n    it_len <= bank_len; step 4'hs_r"
         );
-        assert_eq!(
-            used,
-            [("s_g_x".to_string(), 14), ("s_len".to_string(), 9)]
-        );
+        assert_eq!(used, [("s_g_x".to_string(), 14), ("s_len".to_string(), 9)]);
     }
 }

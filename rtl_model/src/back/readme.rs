@@ -33,11 +33,7 @@ pub fn readme(dp: &Datapath, design_sha256: &str) -> String {
          Module names are stable (area reports, `spanshade rtl --area`, name them; each\n\
          module's cells exclude its submodules', so the stages add up to the whole).\n\n\
          | file | module | stage | holds |\n|---|---|---|---|",
-        cfg.h,
-        cfg.iter,
-        cfg.rounding,
-        cfg.overflow,
-        cfg.max_len,
+        cfg.h, cfg.iter, cfg.rounding, cfg.overflow, cfg.max_len,
     )
     .unwrap();
     for m in &layout {

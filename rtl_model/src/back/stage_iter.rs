@@ -1,7 +1,7 @@
 //! The iteration stage's arithmetic (`spanshade_iter.v`): what a load computes (pixel 0 from
 //! the shadow bank) and what each further pixel computes, by the design's iteration method.
 
-use super::net::{Nets};
+use super::net::Nets;
 use super::verilog::{lit, Design, Stage, AXES};
 use crate::config::{IterMethod, RegId};
 use crate::fixed_point::Format;

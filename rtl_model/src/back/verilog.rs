@@ -47,7 +47,11 @@ pub fn verilog_mutant(dp: &Datapath, m: Mutation) -> Result<String, RtlError> {
 }
 
 fn join(modules: &[Module]) -> String {
-    modules.iter().map(|m| m.text.as_str()).collect::<Vec<_>>().join("\n")
+    modules
+        .iter()
+        .map(|m| m.text.as_str())
+        .collect::<Vec<_>>()
+        .join("\n")
 }
 
 /// The modules of `dp` (with one fault in them, if `m`), top last.
@@ -146,7 +150,6 @@ impl<'a> Design<'a> {
     pub(super) fn step_bits(&self) -> u32 {
         bits_for(self.latency)
     }
-
 
     /// The modules: setup, iteration, top (last).
     fn modules(&self) -> Vec<Module> {
@@ -383,7 +386,11 @@ impl<'a> Design<'a> {
         )
         .unwrap();
         if !bank.is_empty() {
-            writeln!(v, "\n    // ---- the shadow bank, as the iteration stage reads it").unwrap();
+            writeln!(
+                v,
+                "\n    // ---- the shadow bank, as the iteration stage reads it"
+            )
+            .unwrap();
         }
         for (name, _) in bank {
             writeln!(v, "    assign {} = {name};", bank::port_name(name)).unwrap();
@@ -551,9 +558,16 @@ impl<'a> Design<'a> {
                 .collect::<Vec<_>>()
                 .join(",\n        ")
         };
-        let input_ports: Vec<String> = self.ports_of(Port::Input).into_iter().map(|p| p.0).collect();
-        let output_ports: Vec<String> =
-            self.ports_of(Port::Output).into_iter().map(|p| p.0).collect();
+        let input_ports: Vec<String> = self
+            .ports_of(Port::Input)
+            .into_iter()
+            .map(|p| p.0)
+            .collect();
+        let output_ports: Vec<String> = self
+            .ports_of(Port::Output)
+            .into_iter()
+            .map(|p| p.0)
+            .collect();
         let mut s: Vec<String> = ["clk", "rst", "in_valid", "in_ready"]
             .map(String::from)
             .to_vec();
