@@ -341,6 +341,49 @@ fn stdout_on_a_full_device_is_one_error_line_not_a_panic() {
 }
 
 #[test]
+fn stdout_error_says_the_os_error_once() {
+    for args in [
+        &["paper", "--no-timing"][..],
+        &["sweep", "--spans", "20", "--frac", "8..=9", "-q"][..],
+    ] {
+        let Some(o) = to_full_device(args) else {
+            return;
+        };
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert_eq!(
+            err, "Error: stdout: cannot write: No space left on device (os error 28)\n",
+            "{args:?}"
+        );
+    }
+}
+
+#[test]
+fn file_error_says_the_os_error_once() {
+    let dir = tempfile::tempdir().unwrap();
+    let Some(full) = mknod(dir.path(), "full.vcd", 7) else {
+        return;
+    };
+    let full = full.to_str().unwrap();
+    for args in [
+        &[
+            "sweep", "--spans", "20", "--frac", "8..=9", "-q", "--output", full,
+        ][..],
+        &["trace", "--spans", "2", "--out", full][..],
+    ] {
+        let o = spanshade(args);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+        assert_eq!(
+            err.matches("No space left on device").count(),
+            1,
+            "{args:?}: {err}"
+        );
+    }
+}
+
+#[test]
 fn a_closed_pipe_ends_quietly_with_exit_0() {
     for args in [
         &["paper"][..],

@@ -9,9 +9,11 @@
 use super::recording::Recording;
 use std::io::{self, Write};
 
-/// Stdout could not be written (other than a closed pipe, which is [`is_closed_pipe`]).
+/// Stdout could not be written (other than a closed pipe, which is [`is_closed_pipe`]). The
+/// OS error is the source, not part of the message: the CLI's `{:#}` prints it once, after a
+/// colon (as for [`super::file::WriteError`]).
 #[derive(Debug, thiserror::Error)]
-#[error("stdout: cannot write: {0}")]
+#[error("stdout: cannot write")]
 pub struct StdoutError(#[source] pub io::Error);
 
 /// Write `bytes` to stdout and flush.
