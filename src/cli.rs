@@ -1,7 +1,7 @@
 //! The command line: one `clap` parser, one dispatch, one `Error: ...` line on failure.
 
 use crate::commands;
-use clap::{CommandFactory, Parser, Subcommand};
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 use std::process::ExitCode;
 
 #[derive(Parser, Debug)]
@@ -49,10 +49,12 @@ pub enum Command {
     Rtl(commands::rtl::RtlArgs),
 }
 
-/// Parse the arguments, run the command, report an error on one line.
+/// Parse the arguments, refuse the flags that do not apply ([`crate::given`]), run the
+/// command, report an error on one line.
 pub fn main() -> ExitCode {
-    let cli = Cli::parse();
-    match run(cli) {
+    let matches = Cli::command().get_matches();
+    let cli = Cli::from_arg_matches(&matches).unwrap_or_else(|e| e.exit());
+    match crate::given::check(&Cli::command(), &matches).and_then(|()| run(cli)) {
         Ok(()) => ExitCode::SUCCESS,
         // A reader that went away (`| head`) ends the program quietly, as SIGPIPE would.
         Err(e) if crate::output::stdout::is_closed_pipe(&e) => ExitCode::SUCCESS,

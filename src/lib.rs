@@ -10,6 +10,7 @@ pub mod cost;
 pub mod design;
 pub mod error;
 pub mod fit_h;
+pub mod given;
 pub mod golden;
 pub mod mesh;
 pub mod metrics;

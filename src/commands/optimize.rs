@@ -39,8 +39,8 @@ pub struct OptimizeArgs {
     pub free: Option<String>,
     /// Seed of the independent validation workload [default: 20261214, never the search's]; it
     /// is the search's kind of workload with this seed, or for a mesh random spans up to the
-    /// mesh's largest angle.
-    #[arg(long, value_name = "S")]
+    /// mesh's largest angle; 0 to 2^63 - 1, as --seed.
+    #[arg(long, value_name = "S", value_parser = crate::workload::args::parse_seed)]
     pub validate_seed: Option<u64>,
     /// Spans of the validation workload [default: 4 × --spans].
     #[arg(long, value_name = "N")]

@@ -80,6 +80,7 @@ pub fn read_manifest(dir: &Path) -> anyhow::Result<Manifest> {
         .validate()
         .map_err(|e| anyhow!("{}: design point: {e}", path.display()))?;
     let workload = WorkloadArgs {
+        seed: m.seed,
         spans: m.spans,
         max_angle: m.max_angle,
         max_len: m.max_len,

@@ -1,6 +1,7 @@
 //! The workload flags (`--workload`, `--seed`, `--spans`, `--max-angle`, `--max-len`), defined
 //! once: each flag's range is one parser here, its help one doc comment, its default one
-//! constant. `sweep`, `trace` and `golden` flatten [`WorkloadArgs`]; a command that needs a
+//! constant. A flag given that the chosen workload does not use is refused by
+//! [`crate::given`]. `sweep`, `trace` and `golden` flatten [`WorkloadArgs`]; a command that needs a
 //! different default (a trace is short) overrides only the default, with
 //! `#[command(mut_arg("spans", |a| a.default_value("8")))]`, never the range.
 
@@ -10,6 +11,9 @@ use anyhow::bail;
 use rtl_model::config::MAX_LEN_LIMIT;
 
 pub const DEFAULT_SEED: u64 = 1;
+/// The largest seed: a golden manifest records it as a TOML integer, which is a signed 64-bit
+/// number (a strict TOML reader refuses anything above `i64::MAX`).
+pub const MAX_SEED: u64 = i64::MAX as u64;
 pub const DEFAULT_SPANS: usize = 2000;
 pub const DEFAULT_MAX_ANGLE: f64 = 30.0;
 pub const DEFAULT_MAX_LEN: u32 = 256;
@@ -24,14 +28,16 @@ pub struct WorkloadArgs {
     /// torus[:RINGS] or FILE.obj; seen as --width, --height, --view say).
     #[arg(long, default_value = "random", value_name = "random|grid|mesh:SPEC")]
     pub workload: WorkloadKind,
-    /// Seed of the workload (same seed, same spans).
-    #[arg(long, default_value_t = DEFAULT_SEED)]
+    /// Seed of a random or grid workload, 0 to 9223372036854775807 = 2^63 - 1 (same seed, same
+    /// spans).
+    #[arg(long, default_value_t = DEFAULT_SEED, value_parser = parse_seed)]
     pub seed: u64,
-    /// Number of spans, 1 to 10000000 (grid: about this many).
+    /// Number of spans of a random or grid workload, 1 to 10000000 (grid: about this many).
     #[arg(long, default_value_t = DEFAULT_SPANS, value_parser = parse_spans)]
     pub spans: usize,
-    /// Largest angle between a span's end normals, degrees, above 0 and below 180. 30 is a
-    /// coarse mesh; the paper's claims go to 90, where the interpolation itself errs ~0.03.
+    /// Largest angle between a span's end normals (random, grid), degrees, above 0 and below
+    /// 180. 30 is a coarse mesh; the paper's claims go to 90, where the interpolation itself
+    /// errs ~0.03.
     #[arg(long, default_value_t = DEFAULT_MAX_ANGLE, allow_negative_numbers = true, value_parser = parse_max_angle)]
     pub max_angle: f64,
     /// Longest span in pixels, 2 to the unit's max length (--unit-max-len; sweep sizes its unit
@@ -52,6 +58,22 @@ impl Default for WorkloadArgs {
             max_len: DEFAULT_MAX_LEN,
             view: ViewArgs::default(),
         }
+    }
+}
+
+/// `--seed`: 0 to [`MAX_SEED`].
+pub fn parse_seed(s: &str) -> Result<u64, String> {
+    let n: u64 = s.parse().map_err(|e| format!("`{s}`: {e}"))?;
+    check_seed(n)
+}
+
+fn check_seed(n: u64) -> Result<u64, String> {
+    if n <= MAX_SEED {
+        Ok(n)
+    } else {
+        Err(format!(
+            "{n}: must be 0 to {MAX_SEED} (2^63 - 1: it is written as a TOML integer)"
+        ))
     }
 }
 
@@ -113,6 +135,7 @@ impl WorkloadArgs {
     /// The ranges of the parsers, for values that did not come through them (a manifest,
     /// code).
     pub fn validate(&self) -> anyhow::Result<()> {
+        check_seed(self.seed).map_err(|e| anyhow::anyhow!("--seed {e}"))?;
         check_max_angle(self.max_angle).map_err(|e| anyhow::anyhow!("--max-angle {e}"))?;
         check_max_len(self.max_len).map_err(|e| anyhow::anyhow!("--max-len {e}"))?;
         check_spans(self.spans).map_err(|e| anyhow::anyhow!("--spans {e}"))?;

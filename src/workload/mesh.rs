@@ -17,10 +17,10 @@ pub struct ViewArgs {
     /// Image width in pixels for mesh workloads and pictures (1 to 4096).
     #[arg(long, default_value_t = DEFAULT_SIZE)]
     pub width: u32,
-    /// Image height in pixels (1 to 4096).
+    /// Image height in pixels for mesh workloads and pictures (1 to 4096).
     #[arg(long, default_value_t = DEFAULT_SIZE)]
     pub height: u32,
-    /// Camera: azimuth and elevation around the mesh in degrees, optionally its distance in
+    /// Camera of mesh workloads and pictures: azimuth and elevation around the mesh in degrees, optionally its distance in
     /// bounding radii (default: the mesh just fits), AZ,EL[,DIST].
     #[arg(
         long,

@@ -1,0 +1,205 @@
+//! Inputs that were accepted and then silently ignored or written wrong: each is now refused
+//! with an error naming the flag or the file at fault (exit 2), or is right.
+
+mod common;
+use common::*;
+
+#[test]
+fn golden_seed_above_i64_max_is_refused_naming_the_flag() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("g");
+    // 2^63: a TOML integer is a signed 64-bit number, so the manifest could not hold it
+    for seed in ["9223372036854775808", "18446744073709551615"] {
+        assert_fails_naming(
+            &["golden", "--out", out.to_str().unwrap(), "--seed", seed],
+            2,
+            "--seed",
+        );
+        assert!(!out.exists(), "{seed}: nothing is written");
+    }
+    for (args, flag) in [
+        (
+            &["sweep", "--seed", "9223372036854775808", "--spans", "2"][..],
+            "--seed",
+        ),
+        (
+            &["optimize", "--validate-seed", "9223372036854775808"],
+            "--validate-seed",
+        ),
+    ] {
+        let o = spanshade(args);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{err}");
+        assert!(
+            err.contains(flag) && err.contains("must be 0 to 9223372036854775807"),
+            "{err}"
+        );
+    }
+}
+
+#[test]
+fn golden_seed_i64_max_round_trips_through_its_manifest() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("g");
+    let max = "9223372036854775807";
+    let o = spanshade(&[
+        "golden",
+        "--out",
+        out.to_str().unwrap(),
+        "--seed",
+        max,
+        "--spans",
+        "2",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(out.join("manifest.toml")).unwrap();
+    let doc: toml::Table = text.parse().unwrap();
+    assert_eq!(doc["seed"].as_integer(), Some(i64::MAX));
+    let o = spanshade(&["golden", "--check", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+#[test]
+fn golden_manifest_seed_above_i64_max_is_an_error_naming_the_manifest() {
+    let set = copy_set(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/golden/default"
+    )));
+    let p = set.path().join("manifest.toml");
+    let text = std::fs::read_to_string(&p).unwrap();
+    let line = text.lines().find(|l| l.starts_with("seed = ")).unwrap();
+    std::fs::write(&p, text.replace(line, "seed = 9223372036854775808")).unwrap();
+    let o = spanshade(&["golden", "--check", set.path().to_str().unwrap()]);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("manifest.toml") && err.contains("seed"),
+        "{err}"
+    );
+}
+
+#[test]
+fn mesh_workload_refuses_seed_spans_and_max_angle_instead_of_ignoring_them() {
+    let dir = tempfile::tempdir().unwrap();
+    let vcd = dir.path().join("t.vcd");
+    let trace = ["trace", "--out", vcd.to_str().unwrap()];
+    for cmd in [&["sweep"][..], &["optimize"], &trace] {
+        for (flag, v) in [("--seed", "3"), ("--spans", "5"), ("--max-angle", "40")] {
+            let mut args = cmd.to_vec();
+            args.extend(["--workload", "mesh:sphere", flag, v]);
+            assert_fails_naming(
+                &args,
+                2,
+                &format!("{flag} {v}: does not apply to --workload mesh:sphere"),
+            );
+        }
+    }
+    assert!(!vcd.exists());
+}
+
+#[test]
+fn random_and_grid_workloads_refuse_width_height_and_view() {
+    for w in ["random", "grid"] {
+        for (flag, v) in [("--width", "64"), ("--height", "64"), ("--view", "10,10")] {
+            assert_fails_naming(
+                &["sweep", "--workload", w, flag, v, "--spans", "2"],
+                2,
+                &format!("{flag} {v}: does not apply to --workload {w}"),
+            );
+        }
+    }
+    // golden's spans are random (its --workload and view flags are hidden)
+    assert_fails_naming(&["golden", "--out", "g", "--width", "3"], 2, "--width 3");
+}
+
+#[test]
+fn the_flags_a_workload_uses_are_still_accepted() {
+    let o = spanshade(&[
+        "sweep",
+        "--workload",
+        "mesh:sphere:6",
+        "--width",
+        "32",
+        "--height",
+        "32",
+        "--view",
+        "10,10",
+        "--max-len",
+        "32",
+        "--frac",
+        "10",
+        "-q",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = spanshade(&[
+        "sweep",
+        "--workload",
+        "grid",
+        "--seed",
+        "3",
+        "--spans",
+        "20",
+        "--max-angle",
+        "40",
+        "--frac",
+        "10",
+        "-q",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+#[test]
+fn golden_check_and_update_refuse_flags_they_would_ignore() {
+    let set = copy_set(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/golden/default"
+    )));
+    let dir = set.path().to_str().unwrap();
+    for mode in ["--check", "--update"] {
+        for extra in [
+            &["--seed", "4"][..],
+            &["--fmt", "W=s20f18"],
+            &["--frac", "12"],
+        ] {
+            let mut args = vec!["golden", mode, dir];
+            args.extend_from_slice(extra);
+            assert_fails_naming(
+                &args,
+                2,
+                &format!("{} {}: does not apply to {mode}", extra[0], extra[1]),
+            );
+        }
+    }
+    let o = spanshade(&["golden", "--check", dir]);
+    assert!(o.status.success(), "the set is untouched: {}", stderr(&o));
+}
+
+#[test]
+fn trace_of_one_span_refuses_workload_flags() {
+    let dir = tempfile::tempdir().unwrap();
+    let vcd = dir.path().join("t.vcd");
+    let one = [
+        "trace",
+        "--out",
+        vcd.to_str().unwrap(),
+        "--nl",
+        "1,0,0",
+        "--np",
+        "0,1,0",
+        "--len",
+        "4",
+    ];
+    for (flag, v) in [
+        ("--seed", "3"),
+        ("--spans", "9"),
+        ("--max-len", "8"),
+        ("--workload", "grid"),
+    ] {
+        let mut args = one.to_vec();
+        args.extend([flag, v]);
+        assert_fails_naming(&args, 2, &format!("{flag} {v}: does not apply to --nl"));
+    }
+    assert!(!vcd.exists());
+    let o = spanshade(&one);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
