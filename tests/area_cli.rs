@@ -20,16 +20,30 @@ const TINY: &[&str] = &[
     "--area",
 ];
 
+/// The stage rows of one flow, and its total row.
+fn stages_and_total<'a>(
+    rows: &'a [serde_json::Value],
+    flow: &str,
+) -> (Vec<&'a serde_json::Value>, &'a serde_json::Value) {
+    let r: Vec<_> = rows.iter().filter(|r| r["flow"] == flow).collect();
+    let (total, stages): (Vec<_>, Vec<_>) = r.into_iter().partition(|r| r["stage"] == "total");
+    assert_eq!(total.len(), 1, "one {flow} total row");
+    (stages, total[0])
+}
+
 #[test]
-fn area_counts_cells_per_flow_and_caches_them() {
+fn area_counts_cells_per_stage_and_flow_and_caches_them() {
     if !require_tools(&["yosys"]) {
         return;
     }
     let cache = tempfile::tempdir().unwrap();
+    let out = tempfile::tempdir().unwrap();
     let run = || {
         let o = cmd()
             .args(TINY)
-            .args(["--format", "json", "--cache-dir"])
+            .args(["--format", "json", "--force", "--out"])
+            .arg(out.path())
+            .arg("--cache-dir")
             .arg(cache.path())
             .output()
             .unwrap();
@@ -41,20 +55,52 @@ fn area_counts_cells_per_flow_and_caches_them() {
         notes.contains("flow gates: synth") && notes.contains("flow lut: synth_ice40"),
         "{notes}"
     );
+    // The design point the rows are of, as `rtl --out` wrote it.
+    let toml = std::fs::read_to_string(out.path().join("design.toml")).unwrap();
+    let cfg = rtl_model::config::DatapathConfig::from_toml_str(&toml).unwrap();
+    let table = spanshade::sweep::cost::stage_registers(&cfg);
     let rows: serde_json::Value = serde_json::from_slice(&first).unwrap();
     let rows = rows.as_array().unwrap();
+    let n = |r: &serde_json::Value, k: &str| r[k].as_u64().unwrap_or_else(|| panic!("{k}: {r}"));
     for flow in ["gates", "lut"] {
-        let r: Vec<_> = rows.iter().filter(|r| r["flow"] == flow).collect();
-        assert!(!r.is_empty(), "no {flow} rows");
-        for row in r {
-            assert!(row["yosys"].as_str().unwrap().starts_with("Yosys"));
-            if row["stage"] == "top" {
-                // the top only connects the stages (rtl_model::back): no cells of its own
-                assert_eq!(row["cells"].as_u64(), Some(0), "{row}");
-                continue;
-            }
-            assert!(row["registers"].as_u64().unwrap() > 50, "{row}");
-            assert!(row["logic"].as_u64().unwrap() > row["registers"].as_u64().unwrap());
+        let (stages, total) = stages_and_total(rows, flow);
+        let names: Vec<&str> = stages
+            .iter()
+            .map(|r| r["stage"].as_str().unwrap())
+            .collect();
+        assert_eq!(names, ["setup", "iteration", "top"], "{flow}");
+        let mut keys = vec!["registers", "logic", "cells"];
+        if flow == "lut" {
+            keys.extend(["luts", "carries", "brams"]);
+        }
+        for k in keys {
+            let sum: u64 = stages.iter().map(|r| n(r, k)).sum();
+            assert_eq!(
+                sum,
+                n(total, k),
+                "{flow}: the stages' {k} add up to the total"
+            );
+        }
+        for r in &stages {
+            assert!(r["yosys"].as_str().unwrap().starts_with("Yosys"));
+            assert_eq!(n(r, "cells"), n(r, "registers") + n(r, "logic"), "{r}");
+        }
+        let top = stages[2];
+        assert_eq!(n(top, "cells"), 0, "the top only wires the stages: {top}");
+        // Flip-flops per stage are the stage's register bits from the register table: every
+        // data and control bit, and of the overflow-flag word those bits Yosys cannot prove
+        // constant (a unit the design has not, a register that cannot overflow).
+        for (r, t) in stages.iter().zip(&table) {
+            assert_eq!(r["stage"], t.stage);
+            let ff = n(r, "registers");
+            assert!(
+                t.data <= ff && ff <= t.data + t.flag_word,
+                "{flow} {}: {ff} flip-flops, the table has {} data bits + a {}-bit flag word",
+                t.stage,
+                t.data,
+                t.flag_word
+            );
+            assert!(n(r, "logic") > ff / 2, "{r}");
         }
     }
     let files = std::fs::read_dir(cache.path()).unwrap().count();

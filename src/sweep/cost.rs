@@ -43,24 +43,63 @@ fn bits_for(n: u32) -> u64 {
     (32 - n.leading_zeros()).max(1) as u64
 }
 
-/// The bits of `cfg`, by kind.
-pub fn bits(cfg: &DatapathConfig) -> Bits {
-    let mut b = Bits::default();
-    for bank in [Bank::Setup, Bank::Iteration] {
-        for (r, slot) in rtl_bank(bank, cfg) {
-            let words = (slot.names.len() * r.shape.words()) as u64;
-            b.registers += words * cfg.formats[r.id].width() as u64;
-        }
-    }
+/// The register bits of one stage module of the RTL.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+pub struct StageRegisters {
+    /// `rtl_model::back`'s stage name: `setup` (module `spanshade_setup`) or `iteration`
+    /// (`spanshade_iter`).
+    pub stage: &'static str,
+    /// The stage's bank from the register table (each name × words × width) and its control
+    /// registers (`setup`: s_len, the step counter, shadow_full; `iteration`: it_len, the
+    /// pixel counter it_i, it_busy).
+    pub data: u64,
+    /// Its overflow-flag word's bits that can be set: one per register of the table but those
+    /// of a unit the design has not (constant 0).
+    pub flags: u64,
+    /// The flag word as declared: one bit per register of the table (`NREG`).
+    pub flag_word: u64,
+}
+
+/// The register bits of each stage module, setup then iteration (their sum is
+/// [`Bits::registers`]).
+pub fn stage_registers(cfg: &DatapathConfig) -> [StageRegisters; 2] {
+    let bank_bits = |bank| -> u64 {
+        rtl_bank(bank, cfg)
+            .iter()
+            .map(|(r, slot)| {
+                (slot.names.len() * r.shape.words()) as u64 * cfg.formats[r.id].width() as u64
+            })
+            .sum()
+    };
     let latency = Datapath::new(cfg.clone()).map_or(0, |d| d.setup_latency());
     let len = bits_for(cfg.max_len);
-    // s_len, it_len, it_i, step, s_ovf, it_ovf, shadow_full, it_busy; no overflow flag counts
-    // for a register of a unit the design has not (it is constant 0: no hardware)
     let flags = REGISTERS
         .iter()
         .filter(|r| !r.uses.absent_unit(cfg))
         .count() as u64;
-    b.registers += 2 * len + cfg.counter_bits() as u64 + bits_for(latency) + 2 * flags + 2;
+    let flag_word = REGISTERS.len() as u64;
+    [
+        StageRegisters {
+            stage: "setup",
+            data: bank_bits(Bank::Setup) + len + bits_for(latency) + 1,
+            flags,
+            flag_word,
+        },
+        StageRegisters {
+            stage: "iteration",
+            data: bank_bits(Bank::Iteration) + len + cfg.counter_bits() as u64 + 1,
+            flags,
+            flag_word,
+        },
+    ]
+}
+
+/// The bits of `cfg`, by kind.
+pub fn bits(cfg: &DatapathConfig) -> Bits {
+    let mut b = Bits {
+        registers: stage_registers(cfg).iter().map(|s| s.data + s.flags).sum(),
+        ..Bits::default()
+    };
     for i in intermediates(cfg) {
         let one = match i.op {
             Op::Mul { a, b } => a as u64 * b as u64,
@@ -112,7 +151,9 @@ mod tests {
             cfg.iter = iter.parse().unwrap();
             let dp = Datapath::new(cfg.clone()).unwrap();
             let mut rtl = 0u64;
+            let stages = stage_registers(&cfg);
             for m in rtl_model::back::modules(&dp).unwrap() {
+                let before = rtl;
                 for line in m.text.lines() {
                     let l = line.trim();
                     let Some(decl) = l.strip_prefix("reg ") else {
@@ -129,6 +170,12 @@ mod tests {
                         None => 1,
                     };
                 }
+                // per stage module: its bank, its control registers, its flag word
+                let declared = stages
+                    .iter()
+                    .find(|s| s.stage == m.stage)
+                    .map_or(0, |s| s.data + s.flag_word);
+                assert_eq!(rtl - before, declared, "{h} {iter} frac {frac}: {}", m.name);
             }
             // the RTL's two overflow-flag words have a bit for every register of the table;
             // those of a unit the design has not are constant 0, not counted
