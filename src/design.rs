@@ -3,6 +3,7 @@
 use anyhow::{anyhow, Context};
 use rtl_model::config::{DatapathConfig, Formats, HMethod, IterMethod, Method, RegId, REGISTERS};
 use rtl_model::fixed_point::{OverflowMode, Rounding};
+use rtl_model::units::Rsqrt;
 use std::path::PathBuf;
 
 #[derive(clap::Args, Debug, Clone, Default)]
@@ -35,6 +36,10 @@ pub struct DesignArgs {
     /// N(k−1), c and sin θ by CORDIC in setup).
     #[arg(long, value_name = "METHOD")]
     pub method: Option<Method>,
+    /// The rsqrt unit of --method nlerp (per pixel) or recurrence (1/sinψ in setup): S seed-ROM
+    /// address bits 2..=12, I Newton steps 0..=4 [default: 6,2].
+    #[arg(long, value_name = "S,I")]
+    pub rsqrt: Option<Rsqrt>,
     /// Rounding at every quantization: trunc, nearest, even.
     #[arg(long)]
     pub rounding: Option<Rounding>,
@@ -74,6 +79,12 @@ impl DesignArgs {
             cfg.method = m;
         }
         self.check_method_flags(&cfg)?;
+        // the method's unit: --rsqrt, else the config's (if it is of this method), else its default
+        cfg.rsqrt = match self.rsqrt {
+            Some(u) => Some(u),
+            None => cfg.rsqrt.filter(|_| cfg.method != Method::Quadratic),
+        };
+        cfg.rsqrt = cfg.method_rsqrt();
         if let Some(r) = self.rounding {
             cfg.rounding = r;
         }
@@ -107,6 +118,11 @@ impl DesignArgs {
                      own (drop --iter, or use --method quadratic)"
                 ));
             }
+        } else if let Some(u) = self.rsqrt {
+            return Err(anyhow!(
+                "--rsqrt {u}: the rsqrt unit of --method nlerp or recurrence; the quadratic's \
+                 is its h (use --h rsqrt:{u}, or --method nlerp|recurrence)"
+            ));
         }
         for spec in &self.fmt {
             let Some((reg, _)) = spec.split_once('=') else {

@@ -44,8 +44,9 @@ fn method_is_a_sweep_axis_with_each_methods_floor() {
             .unwrap()
     };
     let max = |i: usize| rows[i][col(&h, "max_err_vec")].parse::<f64>().unwrap();
-    // the float recurrence is slerp; float nlerp is not (its error grows with the angle)
-    assert!(floor(3) < 1e-9, "recurrence floor {}", floor(3));
+    // the float recurrence is slerp (but for the rsqrt unit's algorithm, 6,2: ~2^-22 relative);
+    // float nlerp is not (its error grows with the angle)
+    assert!(floor(3) < 1e-5, "recurrence floor {}", floor(3));
     assert!(floor(2) > 1e-3, "nlerp floor {}", floor(2));
     for (i, row) in rows.iter().enumerate() {
         // within a few 8-bit levels of its floor at --frac 12
@@ -126,6 +127,10 @@ fn a_methods_design_point_round_trips_through_toml() {
     assert!(o.status.success(), "{}", stderr(&o));
     let toml = stdout(&o);
     assert!(toml.contains("method = \"recurrence\"\n"), "{toml}");
+    assert!(
+        toml.contains("rsqrt = \"6,2\"\n"),
+        "the default unit is written: {toml}"
+    );
     std::fs::write(&path, &toml).unwrap();
     let p = path.to_str().unwrap();
     let span = |extra: &[&str]| {
@@ -149,7 +154,18 @@ fn a_methods_design_point_round_trips_through_toml() {
     assert_eq!(stdout(&a), stdout(&b));
     // the quadratic's TOML has no method key (its files are what they were)
     let q = stdout(&spanshade(&["config"]));
-    assert!(!q.contains("method"), "{q}");
+    assert!(!q.contains("method") && !q.contains("rsqrt ="), "{q}");
+    // --rsqrt is kept, and a file's unit is the design point's
+    let o = spanshade(&["config", "--method", "nlerp", "--rsqrt", "5,1"]);
+    let toml = stdout(&o);
+    assert!(toml.contains("rsqrt = \"5,1\"\n"), "{toml}");
+    std::fs::write(&path, &toml).unwrap();
+    let a = span(&["--config", p]);
+    let b = span(&["--method", "nlerp", "--rsqrt", "5,1"]);
+    let c = span(&["--method", "nlerp"]);
+    assert!(a.status.success(), "{}", stderr(&a));
+    assert_eq!(stdout(&a), stdout(&b));
+    assert_ne!(stdout(&a), stdout(&c), "5,1 is not the default unit");
 }
 
 #[test]
@@ -166,4 +182,108 @@ fn rtl_refuses_the_methods_it_does_not_emit() {
         );
         assert!(!out.exists(), "nothing written");
     }
+}
+
+/// `--rsqrt S,I` sweeps the unit of nlerp and the recurrence: a column of its own, fewer
+/// Newton steps cost less and err more.
+#[test]
+fn rsqrt_is_a_sweep_axis_of_the_methods_with_its_own_column() {
+    let o = spanshade(&[
+        "sweep",
+        "--spans",
+        "30",
+        "--max-len",
+        "64",
+        "--frac",
+        "18",
+        "--method",
+        "quadratic,nlerp,recurrence",
+        "--rsqrt",
+        "4,0,6,2",
+        "--format",
+        "csv",
+        "-q",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    let mut r = csv::Reader::from_reader(text.as_bytes());
+    let h = r.headers().unwrap().clone();
+    assert_eq!(col(&h, "rsqrt"), col(&h, "method") + 1);
+    let rows: Vec<csv::StringRecord> = r.records().map(|x| x.unwrap()).collect();
+    let keys: Vec<(&str, &str)> = rows
+        .iter()
+        .map(|x| (&x[col(&h, "method")], &x[col(&h, "rsqrt")]))
+        .collect();
+    assert_eq!(
+        keys,
+        [
+            ("quadratic", ""),
+            ("nlerp", "4,0"),
+            ("nlerp", "6,2"),
+            ("recurrence", "4,0"),
+            ("recurrence", "6,2"),
+        ]
+    );
+    let num = |i: usize, c: &str| rows[i][col(&h, c)].parse::<f64>().unwrap();
+    for (coarse, fine) in [(1, 2), (3, 4)] {
+        // a 4-bit seed alone is off by a few percent (several levels); 6,2 is not
+        assert!(
+            num(coarse, "max_err_lsb8") > 2.0 && num(fine, "max_err_lsb8") < 1.0,
+            "rows {coarse} {fine}"
+        );
+        assert!(num(coarse, "cost_bits") < num(fine, "cost_bits"));
+        // the floor is the method with the unit's algorithm: it moves with S,I
+        assert!(num(coarse, "floor_max_err_vec") > num(fine, "floor_max_err_vec"));
+    }
+    assert!(rows[0][col(&h, "label")].contains("method=quadratic"));
+    assert!(rows[1][col(&h, "label")].contains("rsqrt=4,0"));
+}
+
+#[test]
+fn bad_rsqrt_values_are_errors_naming_the_flag() {
+    let span = ["span", "--nl", "1,0,0", "--np", "0,1,0", "--len", "5"];
+    for (extra, needle) in [
+        (
+            &["--rsqrt", "6,2"][..],
+            "--rsqrt 6,2: the rsqrt unit of --method nlerp or recurrence",
+        ),
+        (&["--method", "nlerp", "--rsqrt", "13,1"][..], "--rsqrt"),
+        (
+            &["--method", "nlerp", "--rsqrt", "6,5"][..],
+            "Newton steps I from 0 to 4",
+        ),
+        (&["--method", "recurrence", "--rsqrt", "6"][..], "--rsqrt"),
+    ] {
+        let mut a = span.to_vec();
+        a.extend_from_slice(extra);
+        let o = spanshade(&a);
+        assert_eq!(o.status.code(), Some(2), "{a:?}");
+        assert!(stderr(&o).contains(needle), "{a:?}: {}", stderr(&o));
+        assert!(!stderr(&o).contains("panicked"), "{a:?}");
+    }
+    for (extra, needle) in [
+        (&["--method", "nlerp", "--rsqrt", "6,1,8"][..], "S,I pairs"),
+        (
+            &["--method", "nlerp", "--rsqrt", "6,1,6,1"][..],
+            "listed twice",
+        ),
+        (&["--rsqrt", "6,1"][..], "no such point"),
+    ] {
+        let mut a = vec!["sweep", "--spans", "5", "-q"];
+        a.extend_from_slice(extra);
+        let o = spanshade(&a);
+        assert_eq!(o.status.code(), Some(2), "{a:?}");
+        assert!(stderr(&o).contains(needle), "{a:?}: {}", stderr(&o));
+    }
+    // a quadratic design file with the methods' unit is refused, naming it
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("q.toml");
+    let q = stdout(&spanshade(&["config"]));
+    std::fs::write(&path, format!("rsqrt = \"6,1\"\n{q}")).unwrap();
+    let p = path.to_str().unwrap();
+    let o = spanshade(&[
+        "span", "--config", p, "--nl", "1,0,0", "--np", "0,1,0", "--len", "3",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("rsqrt 6,1"), "{}", stderr(&o));
 }

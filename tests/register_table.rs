@@ -57,6 +57,7 @@ fn the_sweep_has_one_fmt_column_per_register() {
         label: "x".into(),
         formats,
         method: "quadratic".into(),
+        rsqrt: String::new(),
         h: "cheb2".into(),
         iter: "fdiff".into(),
         rounding: "nearest".into(),

@@ -115,6 +115,7 @@ fn design(rng: &mut Prng) -> Datapath {
             h,
             iter: pick(rng, &IterMethod::ALL),
             method: Default::default(),
+            rsqrt: None,
             rounding: pick(rng, &Rounding::ALL),
             overflow: pick(rng, &OverflowMode::ALL),
             formats,

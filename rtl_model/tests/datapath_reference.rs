@@ -326,15 +326,17 @@ fn case() -> impl Strategy<Value = (DatapathConfig, Vec<RawSpan>)> {
 }
 
 /// nlerp and recurrence design points: `design_point`'s, the method's own registers
-/// narrowed or widened at random too.
+/// narrowed or widened at random too, with a random rsqrt unit (S 2..=8, I 0..=3).
 fn method_case() -> impl Strategy<Value = (DatapathConfig, Vec<RawSpan>)> {
     (
         case(),
         prop::sample::select(vec![Method::Nlerp, Method::Recurrence]),
         prop::collection::vec((-3i32..=2, -2i32..=2), NREG - 14),
+        (2u32..=8, 0u32..=3),
     )
-        .prop_map(|((mut cfg, raw), method, tweaks)| {
+        .prop_map(|((mut cfg, raw), method, tweaks, (seed_bits, iters))| {
             cfg.method = method;
+            cfg.rsqrt = Some(rtl_model::units::Rsqrt { seed_bits, iters });
             for (reg, (dw, df)) in RegId::ALL[14..].iter().zip(tweaks) {
                 let f = cfg.formats.get(*reg);
                 let w = (f.width() as i32 + dw).clamp(2, 48) as u32;

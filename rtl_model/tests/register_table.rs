@@ -6,6 +6,7 @@ use rtl_model::config::registers::{rtl_bank, Bank, Golden, Port, Role, Uses};
 use rtl_model::config::{DatapathConfig, HMethod, IterMethod, Method, RegId, REGISTERS};
 use rtl_model::datapath::{Regs, SpanInput, Vec3Raw};
 use rtl_model::fixed_point::OverflowMode;
+use rtl_model::units::Rsqrt;
 use rtl_model::Datapath;
 
 /// Every register a row says is traced or recorded after setup is stored where the row says,
@@ -93,11 +94,26 @@ fn a_register_matters_exactly_where_its_row_says_it_is_used() {
         (HMethod::Cheb2, IterMethod::Fdiff, Method::Nlerp),
         (HMethod::Cheb3, IterMethod::Horner, Method::Recurrence),
     ];
-    for (h, iter, method) in methods {
+    // the methods' rsqrt units: the default (6,2), and without Newton steps
+    let no_newton = Some(Rsqrt {
+        seed_bits: 4,
+        iters: 0,
+    });
+    let points = methods.into_iter().map(|(h, i, m)| (h, i, m, None)).chain([
+        (HMethod::Cheb2, IterMethod::Fdiff, Method::Nlerp, no_newton),
+        (
+            HMethod::Cheb2,
+            IterMethod::Fdiff,
+            Method::Recurrence,
+            no_newton,
+        ),
+    ]);
+    for (h, iter, method, rsqrt) in points {
         let base = DatapathConfig {
             h: h.clone(),
             iter,
             method,
+            rsqrt,
             overflow: OverflowMode::Wrap,
             ..DatapathConfig::default()
         };
@@ -138,6 +154,7 @@ fn a_register_matters_exactly_where_its_row_says_it_is_used() {
     assert!(!Uses::Iter(IterMethod::Horner).by(&nlerp_horner));
     assert_eq!(RegId::Coef.reg().uses, Uses::PolynomialH);
     assert_eq!(RegId::RsY2.reg().uses, Uses::RsqrtNewton);
+    assert_eq!(RegId::NyY2.reg().uses, Uses::PixelRsqrtNewton);
 }
 
 /// The design points the RTL checks below emit: both iteration methods, two h polynomials.
@@ -187,10 +204,13 @@ fn every_stored_register_has_its_place_in_the_rtl() {
         if r.role == Role::Input {
             assert_eq!(r.rtl.port, Port::Input, "{}", r.name);
         }
+        // (a traced wire, a rounding point of the per-pixel rsqrt unit, is no register)
         match r.trace.map(|g| g.bank()) {
             Some(Bank::Setup) => assert!(r.rtl.setup.is_some(), "{}", r.name),
-            Some(Bank::Iteration) => assert!(r.rtl.iteration.is_some(), "{}", r.name),
-            None => {}
+            Some(Bank::Iteration) if stored => {
+                assert!(r.rtl.iteration.is_some(), "{}", r.name)
+            }
+            Some(Bank::Iteration) | None => {}
         }
         // a design point that uses a stored register holds it in some bank of its RTL
         for dp in rtl_points() {

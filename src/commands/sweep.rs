@@ -8,13 +8,15 @@ use crate::output::{render, render_to, OutputFormat};
 use crate::progress::Progress;
 use crate::search_args::{PoolArgs, TargetArgs, DEFAULT_TARGET_LSB8};
 use crate::sweep::answer::answer;
-use crate::sweep::axes::{first_repeat, parse_int_list, parse_name_list, Axes, Vary};
+use crate::sweep::axes::{
+    first_repeat, parse_int_list, parse_name_list, parse_rsqrt_list, Axes, Vary,
+};
 use crate::sweep::row::{mark_pareto, row, SweepRow, TableRow, Target};
 use crate::sweep::shard::{self, ShardHeader, ShardSpec, SweepDefinition};
 use crate::sweep::{engine, plot, EngineOptions};
 use crate::workload::args::WorkloadArgs;
 use anyhow::{anyhow, bail};
-use rtl_model::config::{DatapathConfig, HMethod};
+use rtl_model::config::{DatapathConfig, HMethod, Method};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
@@ -50,6 +52,10 @@ pub struct SweepArgs {
     /// apply to the quadratic's points.
     #[arg(long, value_name = "LIST")]
     pub method: Option<String>,
+    /// Axis: the rsqrt unit of nlerp and recurrence points, S,I pairs (6,1,8,2 or 6,1;8,2)
+    /// [default: 6,2]; the quadratic's points are listed once.
+    #[arg(long, value_name = "LIST")]
+    pub rsqrt: Option<String>,
     /// Axis: h methods, a comma list (exact, cheb2, cheb3, rsqrt:S,I; poly:c0,c1,.. lists
     /// separate with ;).
     #[arg(long = "h", value_name = "LIST")]
@@ -128,6 +134,7 @@ impl SweepArgs {
             && self.guard_d.is_none()
             && self.vary.is_empty()
             && self.method.is_none()
+            && self.rsqrt.is_none()
             && self.h.is_none()
             && self.iter.is_none()
             && self.rounding.is_none()
@@ -170,6 +177,9 @@ impl SweepArgs {
         if let Some(m) = &self.method {
             axes.method = parse_name_list("--method", m)?;
         }
+        if let Some(r) = &self.rsqrt {
+            axes.rsqrt = parse_rsqrt_list("--rsqrt", r)?;
+        }
         if let Some(h) = &h {
             axes.h = parse_name_list::<HMethod>("--h", h)?;
         }
@@ -201,6 +211,12 @@ impl SweepArgs {
             bail!("--shard: give --format csv or --format json (what `spanshade merge` reads)");
         }
         let mut points = axes.points(&base, &self.fmt)?;
+        if self.rsqrt.is_some() && points.iter().all(|p| p.cfg.method == Method::Quadratic) {
+            bail!(
+                "--rsqrt: the rsqrt unit is nlerp's and the recurrence's, and the sweep has no \
+                 such point (add --method nlerp,recurrence; the quadratic's unit is --h rsqrt:S,I)"
+            );
+        }
         let coster = Coster::new(&self.cost);
         for p in &points {
             coster.check(&p.cfg)?;
@@ -219,6 +235,7 @@ impl SweepArgs {
                 flag("vary", &Some(v.clone()));
             }
             flag("method", &self.method);
+            flag("rsqrt", &self.rsqrt);
             flag("h", &h);
             flag("iter", &self.iter);
             flag("rounding", &self.rounding);

@@ -3,6 +3,7 @@
 use anyhow::{anyhow, bail};
 use rtl_model::config::{DatapathConfig, Formats, HMethod, IterMethod, Method, RegId};
 use rtl_model::fixed_point::{OverflowMode, Rounding};
+use rtl_model::units::Rsqrt;
 use std::str::FromStr;
 
 /// Integers from `A..=B`, `A..B`, `A` or `A,B,C`; an empty or reversed range is an error
@@ -65,7 +66,41 @@ pub fn parse_name_list<T: FromStr + PartialEq>(flag: &str, text: &str) -> anyhow
 where
     T::Err: std::fmt::Display,
 {
-    let names = split_list(text);
+    parse_items(flag, text, split_list(text))
+}
+
+/// A list of the rsqrt unit's `S,I` pairs: `6,1`, `6,1,8,2` or `6,1;8,2` (`--rsqrt`).
+pub fn parse_rsqrt_list(flag: &str, text: &str) -> anyhow::Result<Vec<Rsqrt>> {
+    let names: Vec<String> = if text.contains(';') {
+        text.split(';')
+            .map(|s| s.trim().to_string())
+            .filter(|s| !s.is_empty())
+            .collect()
+    } else {
+        let nums: Vec<&str> = text
+            .split(',')
+            .map(str::trim)
+            .filter(|s| !s.is_empty())
+            .collect();
+        if nums.len() % 2 != 0 {
+            bail!("{flag} `{text}`: expected S,I pairs (e.g. 6,1 or 6,1,8,2 or 6,1;8,2)");
+        }
+        nums.chunks(2)
+            .map(|c| format!("{},{}", c[0], c[1]))
+            .collect()
+    };
+    parse_items(flag, text, names)
+}
+
+/// `names` parsed, with `flag` and `text` named in errors (an empty list, a repeat).
+fn parse_items<T: FromStr + PartialEq>(
+    flag: &str,
+    text: &str,
+    names: Vec<String>,
+) -> anyhow::Result<Vec<T>>
+where
+    T::Err: std::fmt::Display,
+{
     let items: Vec<T> = names
         .iter()
         .map(|s| s.parse::<T>().map_err(|e| anyhow!("{flag}: {e}")))
@@ -155,6 +190,8 @@ pub struct Axes {
     pub vary: Vec<Vary>,
     /// The datapath; h and iter apply to the quadratic's points alone.
     pub method: Vec<Method>,
+    /// The rsqrt unit of nlerp and the recurrence (the quadratic's points are listed once).
+    pub rsqrt: Vec<Rsqrt>,
     pub h: Vec<HMethod>,
     pub iter: Vec<IterMethod>,
     pub rounding: Vec<Rounding>,
@@ -194,13 +231,21 @@ impl Axes {
         let gds = opts(&self.guard_d);
         let varies: Vec<Vec<Option<i32>>> = self.vary.iter().map(|v| opts(&v.values)).collect();
         let methods = opts(&self.method);
+        let rsqrts = opts(&self.rsqrt);
         let hs = opts(&self.h);
         let iters = opts(&self.iter);
         let rnds = opts(&self.rounding);
         let ovfs = opts(&self.overflow);
         let mut radix = vec![fracs.len(), gws.len(), gds.len()];
         radix.extend(varies.iter().map(|v| v.len()));
-        radix.extend([methods.len(), hs.len(), iters.len(), rnds.len(), ovfs.len()]);
+        radix.extend([
+            methods.len(),
+            rsqrts.len(),
+            hs.len(),
+            iters.len(),
+            rnds.len(),
+            ovfs.len(),
+        ]);
         let total: usize = radix.iter().product();
         if total > 100_000 {
             bail!("the sweep has {total} design points; at most 100000 (narrow the axes)");
@@ -254,6 +299,18 @@ impl Axes {
                 cfg.method = m;
                 label.push(format!("method={m}"));
             }
+            if cfg.method == Method::Quadratic {
+                // the rsqrt axis is nlerp's and the recurrence's: a quadratic point is listed once
+                if digits[c + 1] > 0 {
+                    continue;
+                }
+                cfg.rsqrt = None;
+            } else if let Some(u) = rsqrts[digits[c + 1]] {
+                cfg.rsqrt = Some(u);
+                label.push(format!("rsqrt={u}"));
+            }
+            cfg.rsqrt = cfg.method_rsqrt();
+            let c = c + 1;
             if cfg.method != Method::Quadratic && (digits[c + 1] > 0 || digits[c + 2] > 0) {
                 // h and iter are the quadratic's: another method's point is listed once
                 continue;

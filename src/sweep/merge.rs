@@ -360,6 +360,7 @@ impl Merged {
                 label: text("label")?,
                 formats,
                 method: text("method")?,
+                rsqrt: text("rsqrt")?,
                 h: text("h")?,
                 iter: text("iter")?,
                 rounding: text("rounding")?,

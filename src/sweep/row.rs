@@ -31,6 +31,9 @@ pub struct SweepRow {
     pub formats: Formats,
     /// The datapath method (quadratic, nlerp, recurrence); h and iter are the quadratic's.
     pub method: String,
+    /// The rsqrt unit of nlerp and the recurrence, `S,I` (blank for the quadratic, whose unit
+    /// is its h).
+    pub rsqrt: String,
     pub h: String,
     pub iter: String,
     pub rounding: String,
@@ -67,13 +70,14 @@ pub struct SweepRow {
 /// The columns in order. Written out (not derived) so that the `fmt_` columns are the table's.
 impl Serialize for SweepRow {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-        let mut st = s.serialize_struct("SweepRow", 25 + NREG)?;
+        let mut st = s.serialize_struct("SweepRow", 26 + NREG)?;
         st.serialize_field("config", &self.config)?;
         st.serialize_field("label", &self.label)?;
         for reg in in_csv_order() {
             st.serialize_field(reg.column, &self.formats[reg.id].to_string())?;
         }
         st.serialize_field("method", &self.method)?;
+        st.serialize_field("rsqrt", &self.rsqrt)?;
         st.serialize_field("h", &self.h)?;
         st.serialize_field("iter", &self.iter)?;
         st.serialize_field("rounding", &self.rounding)?;
@@ -154,6 +158,7 @@ pub fn row(r: &PointResult, target: Option<Target>) -> SweepRow {
         label: r.point.label.clone(),
         formats: c.formats,
         method: c.method.to_string(),
+        rsqrt: c.method_rsqrt().map(|u| u.to_string()).unwrap_or_default(),
         h: c.h.to_string(),
         iter: c.iter.to_string(),
         rounding: c.rounding.to_string(),

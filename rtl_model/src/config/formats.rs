@@ -56,7 +56,8 @@ impl Formats {
     ///
     /// With F = 14 and max_len 256: in, r, h s16f14; coef s15f14; S, G, P s17f14; Q s16f14;
     /// dt, t u15f14; A s18f14; W s25f22; D s33f30; N s24f22; the rsqrt unit's rs_x u17f14,
-    /// rs_xy2 u16f14, rs_y0, rs_y2, rs_y u15f14.
+    /// rs_xy2 u16f14, rs_y0, rs_y2, rs_y u15f14; nlerp's per-pixel unit ny_x, ny_y0, ny_y2,
+    /// ny_y u23f22, ny_xy2 u24f22 and its output ny u25f22.
     pub fn from_frac(
         frac: u32,
         guard_w: Option<u32>,
@@ -176,7 +177,7 @@ mod tests {
             "s16f14 s16f14 s16f14 s15f14 s17f14 s17f14 s17f14 s16f14 u15f14 s25f22 s33f30 \
              s24f22 u15f14 s18f14 u17f14 u15f14 u15f14 u16f14 u15f14 s16f14 s24f22 u26f14 \
              u23f22 s32f30 s32f30 s25f22 s25f22 s32f30 s24f22 s24f22 s25f22 s32f30 s24f22 \
-             s32f30 u23f22 u25f22"
+             s32f30 u23f22 u23f22 u23f22 u24f22 u23f22 u25f22"
         );
         for r in RegId::ALL {
             let mut g = f;

@@ -116,14 +116,13 @@ impl FromStr for HMethod {
             _ => {}
         }
         if let Some(args) = t.strip_prefix("rsqrt:") {
-            let bad = || HMethodError::BadRsqrt(s.to_string());
-            let (a, b) = args.split_once(',').ok_or_else(bad)?;
-            let seed_bits: u32 = a.trim().parse().map_err(|_| bad())?;
-            let iters: u32 = b.trim().parse().map_err(|_| bad())?;
-            if !SEED_BITS_RANGE.contains(&seed_bits) || !ITERS_RANGE.contains(&iters) {
-                return Err(bad());
-            }
-            return Ok(HMethod::Rsqrt { seed_bits, iters });
+            let u: Rsqrt = args
+                .parse()
+                .map_err(|_| HMethodError::BadRsqrt(s.to_string()))?;
+            return Ok(HMethod::Rsqrt {
+                seed_bits: u.seed_bits,
+                iters: u.iters,
+            });
         }
         let Some(list) = t.strip_prefix("poly:") else {
             return Err(HMethodError::Unknown(s.to_string()));

@@ -1,6 +1,8 @@
 //! Which datapath computes the span's normals: the paper's quadratic, or one of the methods it
 //! competes with (issue #15 part 3). `--iter` stays the quadratic's choice of iteration.
 
+use super::DatapathConfig;
+use crate::units::Rsqrt;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 use std::str::FromStr;
@@ -19,6 +21,12 @@ pub enum Method {
     Recurrence,
 }
 
+/// The rsqrt unit of nlerp and the recurrence where `--rsqrt` does not say.
+pub const DEFAULT_RSQRT: Rsqrt = Rsqrt {
+    seed_bits: 6,
+    iters: 2,
+};
+
 impl Method {
     pub const ALL: [Method; 3] = [Method::Quadratic, Method::Nlerp, Method::Recurrence];
 
@@ -30,10 +38,52 @@ impl Method {
         }
     }
 
+    /// The rsqrt unit's `S,I` where `--rsqrt` does not say: 6,2 for both, whose error (about
+    /// 2^-22 relative) is below the registers' up to `--frac` 20. One step (6,1) leaves about
+    /// 3.5e-4 relative where m = |L|² or 1 − r² normalises to just above 1, the seed's worst
+    /// interval, and nlerp's normals sit exactly there (|L| ≈ 1): 0.09 8-bit levels. `None`
+    /// for the quadratic (its unit, if any, is its h: `--h rsqrt:S,I`).
+    pub fn default_rsqrt(self) -> Option<Rsqrt> {
+        match self {
+            Method::Quadratic => None,
+            Method::Nlerp | Method::Recurrence => Some(DEFAULT_RSQRT),
+        }
+    }
+
     /// The default is left out of TOML, so that a quadratic design point's file (and its
     /// digest in golden sets) is what it was before methods existed.
     pub fn is_quadratic(&self) -> bool {
         *self == Method::Quadratic
+    }
+}
+
+/// Which rsqrt unit a design point has, where (see `crate::units::rsqrt`).
+impl DatapathConfig {
+    /// The method's own unit parameters (`rsqrt = "S,I"`, or the method's default); `None` for
+    /// the quadratic.
+    pub fn method_rsqrt(&self) -> Option<Rsqrt> {
+        match self.method {
+            Method::Quadratic => None,
+            m => self.rsqrt.or(m.default_rsqrt()),
+        }
+    }
+
+    /// The setup stage's unit (rows `rs_*`): the quadratic's `rsqrt:S,I` h, or the
+    /// recurrence's 1/sinψ.
+    pub fn setup_rsqrt(&self) -> Option<Rsqrt> {
+        match self.method {
+            Method::Quadratic => self.h.rsqrt(),
+            Method::Recurrence => self.method_rsqrt(),
+            Method::Nlerp => None,
+        }
+    }
+
+    /// The per-pixel unit (rows `ny_*`): nlerp's normalisation.
+    pub fn pixel_rsqrt(&self) -> Option<Rsqrt> {
+        match self.method {
+            Method::Nlerp => self.method_rsqrt(),
+            _ => None,
+        }
     }
 }
 

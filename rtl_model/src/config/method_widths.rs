@@ -2,8 +2,9 @@
 //! recurrence pages), sized by the same rules as the quadratic's ([`Sized`]), each with the
 //! operator that forms it (what the bits cost model counts).
 
-use super::widths::{Intermediate, List, Sized, PIXEL};
+use super::widths::{rsqrt_unit, Intermediate, List, Sized, PIXEL, PIXEL_RSQRT_OPS, RSQRT_OPS};
 use super::{ConfigError, DatapathConfig, Method, RegId};
+use crate::units::RsqrtRows;
 
 fn sz(cfg: &DatapathConfig, r: RegId) -> Sized {
     Sized::of(cfg.formats[r])
@@ -23,21 +24,11 @@ pub fn intermediates(cfg: &DatapathConfig) -> Vec<Intermediate> {
             l.add("lde", PIXEL, "L + Dl (L exact)", lv, sz(cfg, RegId::Dl), 3);
             let sq = l.mul("lsq", PIXEL, "L.c² (each component)", lv, lv, 3);
             let two = l.add("ls2", PIXEL, "L.x² + L.y²", sq, sq, 1);
-            l.add("me", PIXEL, "|L|² (m exact)", two, sq, 1);
-            // the reciprocal square root, counted as one Newton step y(3 − m·y²)/2
+            l.add("me", PIXEL, "|L|² (ny_x exact)", two, sq, 1);
+            // the per-pixel rsqrt unit (rows ny_*), its Newton steps unrolled
+            let u = cfg.pixel_rsqrt().expect("nlerp has its per-pixel unit");
+            rsqrt_unit(&mut l, u, RsqrtRows::PIXEL, &cfg.formats, PIXEL);
             let ny = sz(cfg, RegId::Ny);
-            let m = sz(cfg, RegId::Mag2);
-            let y2 = l.mul("ny2", PIXEL, "ny² (rsqrt)", ny, ny, 1);
-            let my2 = l.mul("mny2", PIXEL, "m·ny² (rsqrt)", m, y2, 1);
-            let three = l.add(
-                "ny3",
-                PIXEL,
-                "3 − m·ny² (rsqrt)",
-                Sized::constant(3, 0),
-                my2,
-                1,
-            );
-            l.mul("nyn", PIXEL, "ny·(3 − m·ny²) (rsqrt)", ny, three, 1);
             l.mul("nye", PIXEL, "L·ny (N exact)", lv, ny, 3);
         }
         Method::Recurrence => {
@@ -54,6 +45,11 @@ pub fn intermediates(cfg: &DatapathConfig) -> Vec<Intermediate> {
             );
             let rn = l.mul("rnl", "sin2", "r·Nl", r, inp, 3);
             l.add("ve", "sin2", "Np - r·Nl (V exact)", inp, rn, 3);
+            // 1/sinψ by the setup rsqrt unit (rows rs_*), iterative: one Newton datapath
+            let u = cfg
+                .setup_rsqrt()
+                .expect("the recurrence has the setup unit");
+            rsqrt_unit(&mut l, u, RsqrtRows::SETUP, &cfg.formats, "isin");
             let (s2, isin) = (sz(cfg, RegId::Sin2), sz(cfg, RegId::Isin));
             l.mul("spe", "sinp", "sin2·isin (sinp exact)", s2, isin, 1);
             let (cx, cy, cz) = (sz(cfg, RegId::Cx), sz(cfg, RegId::Cy), sz(cfg, RegId::Cz));
@@ -112,6 +108,8 @@ pub fn check(cfg: &DatapathConfig) -> Result<(), ConfigError> {
             // the message names the operation; the list's strings are the static ones above
             let op = STATIC_EXPRS
                 .iter()
+                .chain(RSQRT_OPS.iter())
+                .chain(PIXEL_RSQRT_OPS.iter())
                 .find(|e| **e == i.expr)
                 .copied()
                 .unwrap_or("an nlerp or recurrence intermediate");
@@ -128,7 +126,7 @@ const STATIC_EXPRS: &[&str] = &[
     "(Np - Nl)·dt (Dl exact)",
     "L + Dl (L exact)",
     "L.c² (each component)",
-    "|L|² (m exact)",
+    "|L|² (ny_x exact)",
     "L·ny (N exact)",
     "r exact: the whole dot product",
     "1 - r·r (sin2 exact)",

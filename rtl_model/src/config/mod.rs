@@ -16,12 +16,13 @@ pub use dt::{dt_frac_for_any_rounding, dt_frac_needed};
 pub use formats::{auto_guard_w, Formats};
 pub use h_method::{HMethod, HMethodError, CHEB2, CHEB3};
 pub use iter_method::{IterMethod, UnknownIterMethod};
-pub use method::{Method, UnknownMethod};
+pub use method::{Method, UnknownMethod, DEFAULT_RSQRT};
 pub use reg::UnknownRegister;
 pub use registers::{RegId, Register, NREG, REGISTERS};
 pub use widths::{intermediates, roms, Intermediate, Op, Rom, Sized, RTL_MAX_WIDTH};
 
 use crate::fixed_point::{FormatError, OverflowMode, Rounding};
+use crate::units::Rsqrt;
 use serde::{Deserialize, Serialize};
 
 /// The largest span length a design point may have (a 24-bit pixel counter).
@@ -43,6 +44,11 @@ pub struct DatapathConfig {
     /// The datapath (quadratic, nlerp, recurrence); left out of TOML when quadratic.
     #[serde(default, skip_serializing_if = "Method::is_quadratic")]
     pub method: Method,
+    /// The rsqrt unit of nlerp (per pixel) and the recurrence (1/sinψ in setup), `S,I`; `None`
+    /// is the method's default ([`Method::default_rsqrt`]). Written for those methods, left
+    /// out of TOML for the quadratic (whose unit is `--h rsqrt:S,I`); see `config/method.rs`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rsqrt: Option<Rsqrt>,
     pub rounding: Rounding,
     pub overflow: OverflowMode,
     pub formats: Formats,
@@ -78,6 +84,11 @@ pub enum ConfigError {
     BadPoly(String),
     #[error("invalid design point TOML: {0}")]
     Toml(String),
+    #[error(
+        "rsqrt {0}: the rsqrt unit parameter is nlerp's and the recurrence's; the quadratic \
+         takes its unit from h (h = \"rsqrt:S,I\", --h rsqrt:S,I)"
+    )]
+    RsqrtUnused(Rsqrt),
 }
 
 impl Default for DatapathConfig {
@@ -100,6 +111,7 @@ impl DatapathConfig {
             h: HMethod::Cheb2,
             iter: IterMethod::Fdiff,
             method: Method::Quadratic,
+            rsqrt: None,
             rounding: Rounding::Nearest,
             overflow: OverflowMode::Sat,
             formats: Formats::from_frac(frac, guard_w, guard_d, max_len)?,
@@ -129,6 +141,9 @@ impl DatapathConfig {
                 return Err(ConfigError::BadPoly(format!("{:?}", c)));
             }
         }
+        if let (Method::Quadratic, Some(u)) = (self.method, self.rsqrt) {
+            return Err(ConfigError::RsqrtUnused(u));
+        }
         dt::check(self)?;
         widths::check(self)
     }
@@ -154,14 +169,20 @@ impl DatapathConfig {
     }
 
     pub fn from_toml_str(text: &str) -> Result<Self, ConfigError> {
-        let cfg: DatapathConfig =
+        let mut cfg: DatapathConfig =
             toml::from_str(text).map_err(|e| ConfigError::Toml(e.to_string()))?;
         cfg.validate()?;
+        cfg.rsqrt = cfg.method_rsqrt();
         Ok(cfg)
     }
 
+    /// TOML, with the method's rsqrt unit written out (its default made explicit).
     pub fn to_toml_string(&self) -> String {
-        toml::to_string(self).expect("a design point serializes")
+        let explicit = DatapathConfig {
+            rsqrt: self.method_rsqrt(),
+            ..self.clone()
+        };
+        toml::to_string(&explicit).expect("a design point serializes")
     }
 }
 

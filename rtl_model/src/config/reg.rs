@@ -42,7 +42,7 @@ mod tests {
             e,
             "unknown register `Z`: expected one of in, r, h, coef, S, G, P, Q, dt, W, D, N, t, A, \
              rs_x, rs_y0, rs_y2, rs_xy2, rs_y, sin2, V, isin, sinp, cx, cy, cz, th, cos, sin, k, \
-             Dl, N1, L, Rn, m, ny"
+             Dl, N1, L, Rn, ny_x, ny_y0, ny_y2, ny_xy2, ny_y, ny"
         );
     }
 }

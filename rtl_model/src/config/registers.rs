@@ -93,11 +93,15 @@ pub enum Uses {
     Iter(IterMethod),
     /// Only these methods (whatever their h and iteration).
     Methods(&'static [Method]),
-    /// Only a design point with the rsqrt unit (`crate::units::rsqrt`): today the quadratic's
-    /// `rsqrt:S,I` h method (nlerp and the recurrence use an ideal stand-in, not the unit).
+    /// Only a design point with the setup stage's rsqrt unit (`crate::units::rsqrt`, rows
+    /// `rs_*`): the quadratic's `rsqrt:S,I` h, and the recurrence (1/sinψ).
     RsqrtUnit,
-    /// Only a design point whose rsqrt unit takes at least one Newton step.
+    /// Only a design point whose setup rsqrt unit takes at least one Newton step.
     RsqrtNewton,
+    /// Only a design point with the per-pixel rsqrt unit (rows `ny_*`): nlerp.
+    PixelRsqrt,
+    /// Only a design point whose per-pixel rsqrt unit has at least one Newton stage.
+    PixelRsqrtNewton,
 }
 
 impl Uses {
@@ -108,10 +112,10 @@ impl Uses {
             Uses::PolynomialH => cfg.method == Method::Quadratic && cfg.h.coefficients().is_some(),
             Uses::Iter(m) => cfg.method == Method::Quadratic && m == cfg.iter,
             Uses::Methods(ms) => ms.contains(&cfg.method),
-            Uses::RsqrtUnit => cfg.method == Method::Quadratic && cfg.h.rsqrt().is_some(),
-            Uses::RsqrtNewton => {
-                cfg.method == Method::Quadratic && cfg.h.rsqrt().is_some_and(|u| u.iters >= 1)
-            }
+            Uses::RsqrtUnit => cfg.setup_rsqrt().is_some(),
+            Uses::RsqrtNewton => cfg.setup_rsqrt().is_some_and(|u| u.iters >= 1),
+            Uses::PixelRsqrt => cfg.pixel_rsqrt().is_some(),
+            Uses::PixelRsqrtNewton => cfg.pixel_rsqrt().is_some_and(|u| u.iters >= 1),
         }
     }
 
@@ -121,9 +125,11 @@ impl Uses {
     pub fn in_method(self, method: Method) -> bool {
         match self {
             Uses::Always => true,
-            Uses::PolynomialH | Uses::Iter(_) | Uses::RsqrtUnit | Uses::RsqrtNewton => {
-                method == Method::Quadratic
+            Uses::PolynomialH | Uses::Iter(_) => method == Method::Quadratic,
+            Uses::RsqrtUnit | Uses::RsqrtNewton => {
+                matches!(method, Method::Quadratic | Method::Recurrence)
             }
+            Uses::PixelRsqrt | Uses::PixelRsqrtNewton => method == Method::Nlerp,
             Uses::Methods(ms) => ms.contains(&method),
         }
     }
@@ -139,7 +145,10 @@ impl Uses {
     /// have, or does not run (no Newton step): the RTL's overflow flag for it is constant 0.
     /// Also where the register is another method's (nlerp's, the recurrence's).
     pub fn absent_unit(self, cfg: &DatapathConfig) -> bool {
-        (matches!(self, Uses::RsqrtUnit | Uses::RsqrtNewton) && !self.by(cfg))
+        (matches!(
+            self,
+            Uses::RsqrtUnit | Uses::RsqrtNewton | Uses::PixelRsqrt | Uses::PixelRsqrtNewton
+        ) && !self.by(cfg))
             || !self.in_method(cfg.method)
     }
 }
@@ -213,20 +222,23 @@ pub enum Bank {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum TraceGroup {
     Setup,
-    /// The rsqrt unit's registers (`crate::units::rsqrt`).
+    /// The setup rsqrt unit's registers (`crate::units::rsqrt`).
     Rsqrt,
     Coefficients,
     DifferenceEngine,
+    /// nlerp's per-pixel rsqrt unit (its rounding points, with the current pixel's values).
+    PixelRsqrt,
     Output,
 }
 
 impl TraceGroup {
     /// In trace order.
-    pub const ALL: [TraceGroup; 5] = [
+    pub const ALL: [TraceGroup; 6] = [
         TraceGroup::Setup,
         TraceGroup::Rsqrt,
         TraceGroup::Coefficients,
         TraceGroup::DifferenceEngine,
+        TraceGroup::PixelRsqrt,
         TraceGroup::Output,
     ];
 
@@ -235,7 +247,9 @@ impl TraceGroup {
         match self {
             TraceGroup::Setup | TraceGroup::Rsqrt => "setup",
             TraceGroup::Coefficients => "coefficients",
-            TraceGroup::DifferenceEngine | TraceGroup::Output => "iteration",
+            TraceGroup::DifferenceEngine | TraceGroup::PixelRsqrt | TraceGroup::Output => {
+                "iteration"
+            }
         }
     }
 
@@ -246,6 +260,7 @@ impl TraceGroup {
             TraceGroup::Rsqrt => "rsqrt unit",
             TraceGroup::Coefficients => "coefficients",
             TraceGroup::DifferenceEngine => "difference engine",
+            TraceGroup::PixelRsqrt => "pixel rsqrt unit",
             TraceGroup::Output => "output",
         }
     }
@@ -254,7 +269,9 @@ impl TraceGroup {
     pub const fn bank(self) -> Bank {
         match self {
             TraceGroup::Setup | TraceGroup::Rsqrt | TraceGroup::Coefficients => Bank::Setup,
-            TraceGroup::DifferenceEngine | TraceGroup::Output => Bank::Iteration,
+            TraceGroup::DifferenceEngine | TraceGroup::PixelRsqrt | TraceGroup::Output => {
+                Bank::Iteration
+            }
         }
     }
 }
@@ -697,21 +714,56 @@ register_table! {
         rtl: banks(None, at(330, &["ra", "rb"])),
         trace: Some(TraceGroup::DifferenceEngine), listing: 86, csv: 280,
     }
-    /// nlerp: m = |L|², rounded, the reciprocal square root's input per pixel.
-    Mag2 "m" {
-        role: Role::Wire, shape: Shape::Scalar, uses: NLERP, reset: 0,
+    /// nlerp's per-pixel rsqrt unit (`crate::units::rsqrt`, rows `ny_*`): its input
+    /// x = |L|², rounded. The unit is combinational (one pixel per clock, its Newton steps
+    /// unrolled): its rows are rounding points, traced with the current pixel's values.
+    NyX "ny_x" {
+        role: Role::Wire, shape: Shape::Scalar, uses: Uses::PixelRsqrt, reset: 0,
         frac: FracRule { guard: Guard::W, ..u(1) },
         golden: Golden::None,
         rtl: Rtl::NONE,
-        trace: None, listing: 130, csv: 290,
+        trace: Some(TraceGroup::PixelRsqrt), listing: 130, csv: 290,
     }
-    /// nlerp: y = rsqrt(m) = 1/|L| per pixel.
+    /// nlerp's per-pixel unit: the seed, read from its ROM (in (1/2, 1]).
+    NyY0 "ny_y0" {
+        role: Role::Wire, shape: Shape::Scalar, uses: Uses::PixelRsqrt, reset: 0,
+        frac: FracRule { guard: Guard::W, ..u(1) },
+        golden: Golden::None,
+        rtl: Rtl::NONE,
+        trace: Some(TraceGroup::PixelRsqrt), listing: 131, csv: 291,
+    }
+    /// nlerp's per-pixel unit: y² (every unrolled Newton stage rounds into this format; the
+    /// trace shows the last stage's).
+    NyY2 "ny_y2" {
+        role: Role::Wire, shape: Shape::Scalar, uses: Uses::PixelRsqrtNewton, reset: 0,
+        frac: FracRule { guard: Guard::W, ..u(1) },
+        golden: Golden::None,
+        rtl: Rtl::NONE,
+        trace: Some(TraceGroup::PixelRsqrt), listing: 132, csv: 292,
+    }
+    /// nlerp's per-pixel unit: m·y² (≈ 1; of the last stage).
+    NyXy2 "ny_xy2" {
+        role: Role::Wire, shape: Shape::Scalar, uses: Uses::PixelRsqrtNewton, reset: 0,
+        frac: FracRule { guard: Guard::W, ..u(2) },
+        golden: Golden::None,
+        rtl: Rtl::NONE,
+        trace: Some(TraceGroup::PixelRsqrt), listing: 133, csv: 293,
+    }
+    /// nlerp's per-pixel unit: y ≈ 1/sqrt(m), before the output shift by j.
+    NyY "ny_y" {
+        role: Role::Wire, shape: Shape::Scalar, uses: Uses::PixelRsqrt, reset: 0,
+        frac: FracRule { guard: Guard::W, ..u(1) },
+        golden: Golden::None,
+        rtl: Rtl::NONE,
+        trace: Some(TraceGroup::PixelRsqrt), listing: 134, csv: 294,
+    }
+    /// nlerp: ny = 1/|L| = q(ny_y·2^-j), the unit's output, per pixel.
     Ny "ny" {
         role: Role::Wire, shape: Shape::Scalar, uses: NLERP, reset: 0,
         frac: FracRule { guard: Guard::W, ..u(3) },
         golden: Golden::None,
         rtl: Rtl::NONE,
-        trace: None, listing: 140, csv: 300,
+        trace: Some(TraceGroup::PixelRsqrt), listing: 140, csv: 300,
     }
 }
 
@@ -845,9 +897,16 @@ mod tests {
     #[test]
     fn rows_agree_with_themselves() {
         for r in &REGISTERS {
-            // a traced or recorded register is stored, so it is not a wire or a ROM constant
-            if r.trace.is_some() || r.golden != Golden::None {
+            // a recorded register is stored, so it is not a wire or a ROM constant; a traced
+            // value is stored, or a rounding point of the per-pixel unit (read with its pixel)
+            if r.golden != Golden::None {
                 assert!(!matches!(r.role, Role::Wire | Role::Rom), "{}", r.name);
+            }
+            if r.trace.is_some() {
+                assert_ne!(r.role, Role::Rom, "{}", r.name);
+                if r.role == Role::Wire {
+                    assert_eq!(r.trace, Some(TraceGroup::PixelRsqrt), "{}", r.name);
+                }
             }
             if let Golden::Inputs(_) = r.golden {
                 assert_eq!(r.role, Role::Input);

@@ -6,7 +6,7 @@
 
 use super::{ConfigError, DatapathConfig, IterMethod, Method, RegId};
 use crate::fixed_point::Format;
-use crate::units::Rsqrt;
+use crate::units::{Rsqrt, RsqrtRows};
 
 #[derive(Clone, Copy)]
 struct Bits {
@@ -76,7 +76,7 @@ pub fn check(cfg: &DatapathConfig) -> Result<(), ConfigError> {
     if let Some(u) = cfg.h.rsqrt() {
         fits("x = 2 + 2r", add(Bits { mag: 2, frac: 0 }, r))?;
         let mut l = List(Vec::new());
-        rsqrt_unit(&mut l, u, f, "h");
+        rsqrt_unit(&mut l, u, RsqrtRows::SETUP, f, "h");
         for i in l.0 {
             if i.size.width > 128 {
                 return Err(ConfigError::TooWide {
@@ -295,9 +295,11 @@ impl List {
     }
 }
 
-/// The rsqrt unit's intermediates (keys and what they compute, in order of operations).
+/// The rsqrt unit's intermediates (keys and what they compute, in order of operations): the
+/// setup unit's keys are these; the per-pixel unit's start `nyq` for `rsq`, and its Newton
+/// stages' (the last four) end in the stage's number, 1 ..= I.
 const RSQRT_KEYS: [&str; 6] = ["rsqm", "rsqo", "rsqyy", "rsqxy2", "rsqt", "rsqty"];
-const RSQRT_OPS: [&str; 6] = [
+pub(super) const RSQRT_OPS: [&str; 6] = [
     "rsqrt: m = x·4^-j (x normalised)",
     "rsqrt: y·2^-j (the output)",
     "rsqrt: y·y",
@@ -305,17 +307,42 @@ const RSQRT_OPS: [&str; 6] = [
     "rsqrt: 3 - xy2",
     "rsqrt: (3 - xy2)·y",
 ];
+pub(super) const PIXEL_RSQRT_OPS: [&str; 6] = [
+    "pixel rsqrt: m = x·4^-j (ny_x normalised)",
+    "pixel rsqrt: y·2^-j (the output)",
+    "pixel rsqrt stage: y·y",
+    "pixel rsqrt stage: m·y2",
+    "pixel rsqrt stage: 3 - xy2",
+    "pixel rsqrt stage: (3 - xy2)·y",
+];
 
 /// Bits that count 0 ..= n.
 fn bits_for(n: u32) -> u32 {
     (32 - n.leading_zeros()).max(1)
 }
 
-/// The rsqrt unit's datapath (`crate::units::rsqrt`), formed in `stage`: the normaliser (a
-/// shift of x by 0 ..= W places), the output shift of y by j (about W/2 values), and ONE
-/// Newton step's operators, which every step reuses (each step reads y from `rs_y`).
-fn rsqrt_unit(l: &mut List, u: Rsqrt, f: &super::Formats, stage: &'static str) {
-    let fx = f[RegId::RsX];
+/// The rsqrt unit's datapath (`crate::units::rsqrt`) writing `rows`, formed in `stage`: the
+/// normaliser (a shift of x by 0 ..= W places), the output shift of y by j (about W/2
+/// values), and the Newton steps' operators: in setup ONE step's, which every step reuses
+/// (each reads y from `rs_y`); per pixel ([`PIXEL`]) I stages', unrolled (one pixel per clock).
+pub(super) fn rsqrt_unit(
+    l: &mut List,
+    u: Rsqrt,
+    rows: RsqrtRows,
+    f: &super::Formats,
+    stage: &'static str,
+) {
+    let per_pixel = stage == PIXEL;
+    let (prefix, ops) = if per_pixel {
+        ("nyq", &PIXEL_RSQRT_OPS)
+    } else {
+        ("rsq", &RSQRT_OPS)
+    };
+    let key = |k: usize, step: Option<u32>| match step {
+        Some(n) => format!("{prefix}{}{n}", &RSQRT_KEYS[k][3..]),
+        None => format!("{prefix}{}", &RSQRT_KEYS[k][3..]),
+    };
+    let fx = f[rows.x];
     let w = fx.width();
     let m = Sized {
         width: w + 2,
@@ -325,13 +352,13 @@ fn rsqrt_unit(l: &mut List, u: Rsqrt, f: &super::Formats, stage: &'static str) {
         width: w + 1,
         stages: bits_for(w),
     };
-    l.put(RSQRT_KEYS[0], stage, RSQRT_OPS[0], m, shift, 1);
+    l.put(&key(0, None), stage, ops[0], m, shift, 1);
     // j = floor((p - F)/2) for p in 0 ..= W - 1
     let (j_lo, j_hi) = (
         (-fx.frac()).div_euclid(2),
         (w as i32 - 1 - fx.frac()).div_euclid(2),
     );
-    let y = Sized::of(f[RegId::RsY]);
+    let y = Sized::of(f[rows.y]);
     let out = Sized {
         width: y.width,
         frac: y.frac + j_hi,
@@ -340,28 +367,22 @@ fn rsqrt_unit(l: &mut List, u: Rsqrt, f: &super::Formats, stage: &'static str) {
         width: y.width,
         stages: bits_for((j_hi - j_lo) as u32),
     };
-    l.put(RSQRT_KEYS[1], stage, RSQRT_OPS[1], out, oshift, 1);
-    if u.iters == 0 {
-        return;
+    l.put(&key(1, None), stage, ops[1], out, oshift, 1);
+    let datapaths = if per_pixel { u.iters } else { u.iters.min(1) };
+    for n in 1..=datapaths {
+        let step = per_pixel.then_some(n);
+        l.mul(&key(2, step), stage, ops[2], y, y, 1);
+        l.mul(&key(3, step), stage, ops[3], m, Sized::of(f[rows.y2]), 1);
+        let t = l.add(
+            &key(4, step),
+            stage,
+            ops[4],
+            Sized::constant(3, 0),
+            Sized::of(f[rows.xy2]),
+            1,
+        );
+        l.mul(&key(5, step), stage, ops[5], t, y, 1);
     }
-    l.mul(RSQRT_KEYS[2], stage, RSQRT_OPS[2], y, y, 1);
-    l.mul(
-        RSQRT_KEYS[3],
-        stage,
-        RSQRT_OPS[3],
-        m,
-        Sized::of(f[RegId::RsY2]),
-        1,
-    );
-    let t = l.add(
-        RSQRT_KEYS[4],
-        stage,
-        RSQRT_OPS[4],
-        Sized::constant(3, 0),
-        Sized::of(f[RegId::RsXy2]),
-        1,
-    );
-    l.mul(RSQRT_KEYS[5], stage, RSQRT_OPS[5], t, y, 1);
 }
 
 /// Every exact intermediate of the design point, its signed width and binary point, and the
@@ -418,7 +439,7 @@ pub fn intermediates(cfg: &DatapathConfig) -> Vec<Intermediate> {
             1,
         );
         let _ = x;
-        rsqrt_unit(&mut l, u, f, "h");
+        rsqrt_unit(&mut l, u, RsqrtRows::SETUP, f, "h");
     }
     let k = l.add(
         "k2",
@@ -520,12 +541,20 @@ pub fn roms(cfg: &DatapathConfig) -> Vec<Rom> {
             width: cfg.formats[RegId::Coef].width(),
         });
     }
-    if let Some(u) = cfg.h.rsqrt() {
+    if let Some(u) = cfg.setup_rsqrt() {
         v.push(Rom {
             name: "rsqrt_seed",
             what: "{overflow, y0 = 2/(sqrt(a) + sqrt(b))} for the rsqrt unit's indices 2^(S-2) ..= 2^S - 1",
             entries: u.rom_words() as u64,
             width: cfg.formats[RegId::RsY0].width() + 1,
+        });
+    }
+    if let Some(u) = cfg.pixel_rsqrt() {
+        v.push(Rom {
+            name: "ny_seed",
+            what: "{overflow, y0 = 2/(sqrt(a) + sqrt(b))} for the per-pixel rsqrt unit's indices 2^(S-2) ..= 2^S - 1",
+            entries: u.rom_words() as u64,
+            width: cfg.formats[RegId::NyY0].width() + 1,
         });
     }
     v

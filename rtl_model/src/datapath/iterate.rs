@@ -76,6 +76,8 @@ impl Datapath {
             n: [0; 3],
             dl: s.dl,
             l: [0; 3],
+            ny: Default::default(),
+            ny_out: 0,
             cos: s.rec.cos,
             ra: [0; 3],
             rb: [0; 3],

@@ -119,7 +119,6 @@ mod nlerp;
 mod overflow;
 mod recurrence;
 mod regs;
-mod rsqrt_use;
 mod setup;
 mod setup64;
 mod setup_narrow;
@@ -135,7 +134,7 @@ pub use span::{SpanError, SpanInput, Vec3Raw};
 
 use crate::config::{ConfigError, DatapathConfig, HMethod, Method, RegId, NREG};
 use crate::fixed_point::{quantize_raw, Exact, Format, Fx, OverflowMode, Rounding};
-use crate::units::RsqrtUnit;
+use crate::units::{RsqrtRows, RsqrtUnit};
 
 /// A setup clock.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -154,8 +153,8 @@ pub enum SetupStep {
     RecPrep,
     /// Recurrence: 1 − r² and V = Np − r·Nl.
     RecSin2,
-    /// Recurrence: 1/sinψ by the reciprocal square root.
-    RecIsin,
+    /// Recurrence: 1/sinψ by the setup rsqrt unit, clock j of its 1 + I (seed, Newton steps).
+    RecIsin(u32),
     /// Recurrence: sinψ, and the vectoring CORDIC's start.
     RecSinp,
     /// Recurrence: vectoring CORDIC iteration i (z → ψ).
@@ -184,7 +183,7 @@ impl SetupStep {
             SetupStep::NlerpDelta => "Dl",
             SetupStep::RecPrep => "prep",
             SetupStep::RecSin2 => "sin2",
-            SetupStep::RecIsin => "isin",
+            SetupStep::RecIsin(_) => "isin",
             SetupStep::RecSinp => "sinp",
             SetupStep::Vector(_) => "vector",
             SetupStep::RecTheta => "th",
@@ -206,8 +205,11 @@ pub struct Datapath {
     /// Polynomial coefficients of h, raw in `coef`, ascending powers (empty for exact h).
     coef: Vec<i128>,
     coef_overflows: u32,
-    /// The rsqrt unit of `rsqrt:S,I` h (its seed ROM built for this design point).
+    /// The setup stage's rsqrt unit (rows `rs_*`; its seed ROM built for this design point):
+    /// `rsqrt:S,I` h, or the recurrence's 1/sinψ.
     rsqrt: Option<RsqrtUnit>,
+    /// nlerp's per-pixel rsqrt unit (rows `ny_*`).
+    pixel_rsqrt: Option<RsqrtUnit>,
     schedule: Vec<SetupStep>,
     /// The fdiff loop's adders: N + W into N, W + D into W.
     add_nw: adder::Adder,
@@ -248,10 +250,17 @@ impl Datapath {
             }
         }
         let rsqrt = cfg
-            .h
-            .rsqrt()
-            .filter(|_| cfg.method == Method::Quadratic)
+            .setup_rsqrt()
             .map(|u| RsqrtUnit::new(u, &cfg.formats, cfg.rounding, cfg.overflow));
+        let pixel_rsqrt = cfg.pixel_rsqrt().map(|u| {
+            RsqrtUnit::with_rows(
+                u,
+                RsqrtRows::PIXEL,
+                &cfg.formats,
+                cfg.rounding,
+                cfg.overflow,
+            )
+        });
         let schedule = match cfg.method {
             Method::Quadratic => {
                 let mut v = vec![SetupStep::Prep];
@@ -277,6 +286,7 @@ impl Datapath {
             coef,
             coef_overflows,
             rsqrt,
+            pixel_rsqrt,
             schedule,
             cordic,
             setup64: false,
@@ -323,9 +333,15 @@ impl Datapath {
         (&self.coef, self.coef_overflows)
     }
 
-    /// The rsqrt unit (with its seed ROM), for an `rsqrt:S,I` h.
+    /// The setup stage's rsqrt unit (with its seed ROM): of an `rsqrt:S,I` h, or of the
+    /// recurrence (1/sinψ).
     pub fn rsqrt_unit(&self) -> Option<&RsqrtUnit> {
         self.rsqrt.as_ref()
+    }
+
+    /// nlerp's per-pixel rsqrt unit (with its seed ROM).
+    pub fn pixel_rsqrt_unit(&self) -> Option<&RsqrtUnit> {
+        self.pixel_rsqrt.as_ref()
     }
 
     /// The span-relative cycle of pixel `i`.

@@ -2,7 +2,7 @@
 //! N(k+1) = 2c·N(k) − N(k−1), c = cos θ, from N(0) = Nl and N(1) = c·Nl + sin θ·U, U the unit
 //! vector of Np − r·Nl. Exact slerp up to rounding, one multiply per component per pixel.
 //!
-//! # Setup (8 + 2n clocks, n = CORDIC iterations)
+//! # Setup (9 + 2n + I clocks, n = CORDIC iterations, I = the rsqrt unit's Newton steps)
 //! c and sin θ are computed as hardware would: ψ = atan2(sinψ, r) by a vectoring CORDIC,
 //! θ = ψ·dt with the dt ROM, and (cos θ, sin θ) by a rotation CORDIC, each iteration one clock
 //! with x, y, z rounded into `cx`, `cy`, `cz`. `n = frac(cz) + 1` (at most 120), so that the
@@ -13,8 +13,16 @@
 //! every span, at the step that reads it.
 //! 1. **prep**: `r = q_r(Nl·Np)` (one rounding), `dt = ROM(len)`.
 //! 2. **sin2**: `sin2 = q_sin2(1 − r·r)`; `V = q_V(Np − r·Nl)` per component.
-//! 3. **isin**: `isin = rsqrt(sin2)`, or 0 where `sin2 <= 0` (parallel normals: a zero detect;
-//!    no second direction is needed, since sin θ = 0 there too). No overflow is counted then.
+//! 3. **isin** (1 + I clocks): `isin = q_isin(1/sqrt(sin2))` by the setup stage's rsqrt unit
+//!    ([`crate::units::rsqrt`], rows `rs_*`, `S,I` from `--rsqrt`), as for `rsqrt:S,I` h:
+//!    clock 0 rounds `rs_x = q_rs_x(sin2)`, normalises it and reads the seed ROM; clocks
+//!    1 ..= I are its Newton steps; clock I also writes `isin = q_isin(rs_y·2^-j)`.
+//!    Where `sin2 <= 0` (parallel normals, or a rounded r beyond ±1: a zero detect on sin2's
+//!    word) the unit's input is gated off: every `rs_*` register is cleared to 0, no overflow is
+//!    counted, and `isin = 0` (no second direction is needed, since sin θ = 0 there too).
+//!    Where sin2 > 0 but `rs_x` rounds to 0 (an `rs_x` narrower than sin2), the unit's result is
+//!    +∞: it counts an `rs_x` overflow, and isin takes its largest value with an `isin`
+//!    overflow.
 //! 4. **sinp**: `sinp = q_sinp(sin2·isin)` (= sinψ). The vectoring CORDIC starts at
 //!    `(x, y, z) = (q_cx(r), q_cy(sinp), 0)`, or, for r < 0 (ψ > 90°), pre-rotated by −90°:
 //!    `(q_cx(sinp), q_cy(−r), π/2)`.
@@ -46,6 +54,7 @@
 use super::{add, mul, sub, Datapath, IterRegs, SetupRegs, SetupStep, Vec3Raw};
 use crate::config::{DatapathConfig, Method, RegId};
 use crate::fixed_point::{Exact, Fx, OverflowMode};
+use crate::units::RsqrtRegs;
 
 /// The most CORDIC iterations (keeps the setup's step counter in 8 bits).
 pub const MAX_CORDIC_ITERS: u32 = 120;
@@ -117,12 +126,10 @@ impl Cordic {
 
 pub(super) fn schedule(cfg: &DatapathConfig) -> Vec<SetupStep> {
     let n = cordic_iters(cfg);
-    let mut v = vec![
-        SetupStep::RecPrep,
-        SetupStep::RecSin2,
-        SetupStep::RecIsin,
-        SetupStep::RecSinp,
-    ];
+    let iters = cfg.setup_rsqrt().map_or(0, |u| u.iters);
+    let mut v = vec![SetupStep::RecPrep, SetupStep::RecSin2];
+    v.extend((0..=iters).map(SetupStep::RecIsin));
+    v.push(SetupStep::RecSinp);
     v.extend((0..n).map(SetupStep::Vector));
     v.push(SetupStep::RecTheta);
     v.extend((0..n).map(SetupStep::Rotate));
@@ -150,14 +157,36 @@ impl Datapath {
                     s.rec.v[c] = self.q(RegId::VecV, e, &mut s.ovf, cycle);
                 }
             }
-            SetupStep::RecIsin => {
-                let x = self.ex(RegId::Sin2, s.rec.sin2);
-                s.rec.isin = if s.rec.sin2 > 0 {
-                    self.rsqrt(RegId::Isin, x, &mut s.ovf, cycle)
-                        .expect("positive input")
-                } else {
-                    0
-                };
+            SetupStep::RecIsin(j) => {
+                let unit = self
+                    .rsqrt_unit()
+                    .expect("a recurrence design point has the setup rsqrt unit");
+                let gated = s.rec.sin2 <= 0;
+                if j == 0 {
+                    if gated {
+                        s.rs = RsqrtRegs::default();
+                    } else {
+                        unit.seed(
+                            self.ex(RegId::Sin2, s.rec.sin2),
+                            &mut s.rs,
+                            &mut s.ovf,
+                            cycle,
+                        );
+                    }
+                } else if !gated {
+                    unit.newton(&mut s.rs, &mut s.ovf, cycle);
+                }
+                if j == unit.spec().iters {
+                    s.rec.isin = match (gated, unit.output(&s.rs)) {
+                        (true, _) => 0,
+                        (false, Some(y)) => self.q(RegId::Isin, y, &mut s.ovf, cycle),
+                        (false, None) => {
+                            // +inf: the largest isin under either overflow mode, counted
+                            s.ovf.record(RegId::Isin, cycle);
+                            self.format(RegId::Isin).max_raw()
+                        }
+                    };
+                }
             }
             SetupStep::RecSinp => {
                 let e = mul(

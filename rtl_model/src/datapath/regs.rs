@@ -111,7 +111,11 @@ impl SetupRegs {
             | RegId::A
             | RegId::Lerp
             | RegId::Rn
-            | RegId::Mag2
+            | RegId::NyX
+            | RegId::NyY0
+            | RegId::NyY2
+            | RegId::NyXy2
+            | RegId::NyY
             | RegId::Ny => return None,
         })
     }
@@ -134,6 +138,10 @@ pub struct IterRegs {
     /// nlerp: the step Δ and the interpolated L.
     pub dl: Vec3Raw,
     pub l: Vec3Raw,
+    /// nlerp: the per-pixel rsqrt unit's rounding points (`ny_*`) and its output `ny`, for the
+    /// pixel now in N (combinational values, held here so that traces can show them).
+    pub ny: RsqrtRegs,
+    pub ny_out: i128,
     /// Recurrence: c = cos θ, and the state: pixel k (`ra`) and pixel k+1 (`rb`), in Rn.
     pub cos: i128,
     pub ra: Vec3Raw,
@@ -155,6 +163,12 @@ impl IterRegs {
             RegId::N => &self.n,
             RegId::Dl => &self.dl,
             RegId::Lerp => &self.l,
+            RegId::NyX => from_ref(&self.ny.x),
+            RegId::NyY0 => from_ref(&self.ny.y0),
+            RegId::NyY2 => from_ref(&self.ny.y2),
+            RegId::NyXy2 => from_ref(&self.ny.xy2),
+            RegId::NyY => from_ref(&self.ny.y),
+            RegId::Ny => from_ref(&self.ny_out),
             RegId::Cos => from_ref(&self.cos),
             // the newest state word: pixel k+1 (pixel k is N before its rounding)
             RegId::Rn => &self.rb,

@@ -13,7 +13,7 @@ impl Datapath {
             step @ (SetupStep::NlerpDt | SetupStep::NlerpDelta) => self.nlerp_setup(step, s, cycle),
             step @ (SetupStep::RecPrep
             | SetupStep::RecSin2
-            | SetupStep::RecIsin
+            | SetupStep::RecIsin(_)
             | SetupStep::RecSinp
             | SetupStep::Vector(_)
             | SetupStep::RecTheta

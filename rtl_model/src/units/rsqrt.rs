@@ -1,11 +1,18 @@
 //! The reciprocal square root unit: y ≈ 1/sqrt(x) by a seed ROM and Newton–Raphson steps.
 //!
-//! This is the hardware that the `exact` h method idealises. The setup stage uses it for
-//! `h = 1/sqrt(2(1 + r))` (`--h rsqrt:S,I`); a per-pixel stage may use the same unit (for
-//! example to normalise |L|²), calling [`RsqrtUnit::eval`] once per pixel. The unit is one set
-//! of registers, each with a format of its own (rows `rs_x`, `rs_y0`, `rs_y2`, `rs_xy2`, `rs_y`
-//! of the register table); an iterative implementation reuses the same registers on every
-//! Newton step, so after the unit is done they hold the **last** step's values.
+//! This is the hardware that the `exact` h method idealises. One implementation, instantiated
+//! by role, each instance writing its own rows of the register table ([`RsqrtRows`]):
+//! * **setup** ([`RsqrtRows::SETUP`], rows `rs_x`, `rs_y0`, `rs_y2`, `rs_xy2`, `rs_y`): an
+//!   iterative unit, one Newton step per setup clock, reusing the same registers on every step
+//!   (after the unit is done they hold the **last** step's values). It computes
+//!   `h = 1/sqrt(2(1 + r))` for `--h rsqrt:S,I` and the recurrence's `1/sinψ = 1/sqrt(1 − r²)`
+//!   (`--method recurrence --rsqrt S,I`).
+//! * **per pixel** ([`RsqrtRows::PIXEL`], rows `ny_x`, `ny_y0`, `ny_y2`, `ny_xy2`, `ny_y`):
+//!   nlerp's normalisation of `|L|²` (`--method nlerp --rsqrt S,I`), one pixel per clock:
+//!   combinational, its I Newton steps unrolled into I stages of the same datapath (each with
+//!   its own multipliers, all rounding into the same rows' formats), called once per pixel by
+//!   [`RsqrtUnit::eval`]. Its rows are rounding points (wires), traced with the current pixel's
+//!   values (the last stage's).
 //!
 //! # Parameters
 //! `S` = `seed_bits` (2 ..= 12: the seed ROM is addressed by S bits) and `I` = `iters`
@@ -16,8 +23,10 @@
 //! mode, then its overflow mode applied, an overflow counted against X (as everywhere in
 //! [`crate::datapath`]).
 //!
+//! The steps below name the setup rows; the per-pixel instance is the same with `ny_` for `rs_`.
+//!
 //! 1. **Input**: `x = q_rs_x(x_in)`: the caller's exact value (for h: `2 + 2r`, exact from r by
-//!    a shift and an add) rounded into `rs_x`. Let `X` be its raw word, `W` its width and `F` its
+//!    a shift and an add; for the recurrence: `sin2`; for nlerp: `|L|²`) rounded into `rs_x`. Let `X` be its raw word, `W` its width and `F` its
 //!    fraction bits, so `x = X·2^-F`.
 //! 2. **Domain**: the unit computes 1/sqrt(x) for `x > 0`, that is for every positive word of
 //!    `rs_x` (from `2^-F` to the format's largest value). If `X <= 0` the result is +∞: the unit
@@ -50,9 +59,11 @@
 //! with the normaliser's and the output's shifters, by [`crate::config::intermediates`] and
 //! `spanshade config --widths`); precision is lost only in the `q_` roundings.
 //!
-//! # Timing (in the setup stage)
-//! One clock for steps 1–4 (and 6 when I = 0), one clock per Newton step (the last also writes
-//! h): `1 + I` clocks of h, in place of a polynomial's Horner steps.
+//! # Timing
+//! In the setup stage: one clock for steps 1–4 (and 6 when I = 0), one clock per Newton step
+//! (the last also writes the caller's register): `1 + I` clocks (of h, in place of a
+//! polynomial's Horner steps; of isin in the recurrence). Per pixel: no clock of its own (the
+//! pixel's N is formed from its L on the same clock).
 //!
 //! # Accuracy
 //! The seed's relative error is at most `(sqrt(b) − sqrt(a))/(sqrt(b) + sqrt(a))` ≈
@@ -81,7 +92,10 @@
 use crate::config::{Formats, RegId};
 use crate::datapath::SpanOverflow;
 use crate::fixed_point::{quantize_raw, Exact, Format, Fx, OverflowMode, Rounding};
+use serde::{Deserialize, Serialize};
+use std::fmt;
 use std::ops::RangeInclusive;
+use std::str::FromStr;
 
 /// Seed ROM address bits a unit may have.
 pub const SEED_BITS_RANGE: RangeInclusive<u32> = 2..=12;
@@ -89,10 +103,55 @@ pub const SEED_BITS_RANGE: RangeInclusive<u32> = 2..=12;
 pub const ITERS_RANGE: RangeInclusive<u32> = 0..=4;
 
 /// The unit's parameters: a seed ROM addressed by `seed_bits` bits, then `iters` Newton steps.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+/// Text form `S,I` (as in `--rsqrt 6,1` and TOML `rsqrt = "6,1"`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(try_from = "String", into = "String")]
 pub struct Rsqrt {
     pub seed_bits: u32,
     pub iters: u32,
+}
+
+impl fmt::Display for Rsqrt {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{},{}", self.seed_bits, self.iters)
+    }
+}
+
+/// A text that is no `S,I` within the unit's ranges.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error(
+    "`{0}`: the rsqrt unit takes S,I: seed bits S from {s0} to {s1}, Newton steps I from {i0} \
+     to {i1} (e.g. 6,1)",
+    s0 = SEED_BITS_RANGE.start(), s1 = SEED_BITS_RANGE.end(),
+    i0 = ITERS_RANGE.start(), i1 = ITERS_RANGE.end()
+)]
+pub struct BadRsqrt(pub String);
+
+impl FromStr for Rsqrt {
+    type Err = BadRsqrt;
+    fn from_str(s: &str) -> Result<Rsqrt, BadRsqrt> {
+        let bad = || BadRsqrt(s.to_string());
+        let (a, b) = s.split_once(',').ok_or_else(bad)?;
+        let seed_bits: u32 = a.trim().parse().map_err(|_| bad())?;
+        let iters: u32 = b.trim().parse().map_err(|_| bad())?;
+        if !SEED_BITS_RANGE.contains(&seed_bits) || !ITERS_RANGE.contains(&iters) {
+            return Err(bad());
+        }
+        Ok(Rsqrt { seed_bits, iters })
+    }
+}
+
+impl TryFrom<String> for Rsqrt {
+    type Error = BadRsqrt;
+    fn try_from(s: String) -> Result<Rsqrt, BadRsqrt> {
+        s.parse()
+    }
+}
+
+impl From<Rsqrt> for String {
+    fn from(r: Rsqrt) -> String {
+        r.to_string()
+    }
 }
 
 impl Rsqrt {
@@ -162,11 +221,42 @@ pub struct Normalised {
     pub index: u32,
 }
 
-/// A unit built for a design point: its parameters, its registers' formats and modes, and its
-/// seed ROM (rounded into `rs_y0`).
+/// Which rows of the register table an instance of the unit writes (its formats, and where its
+/// overflows are counted): one implementation, instantiated by role.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct RsqrtRows {
+    pub x: RegId,
+    pub y0: RegId,
+    pub y2: RegId,
+    pub xy2: RegId,
+    pub y: RegId,
+}
+
+impl RsqrtRows {
+    /// The setup stage's iterative unit (`rs_*`): h of `--h rsqrt:S,I`, the recurrence's 1/sinψ.
+    pub const SETUP: RsqrtRows = RsqrtRows {
+        x: RegId::RsX,
+        y0: RegId::RsY0,
+        y2: RegId::RsY2,
+        xy2: RegId::RsXy2,
+        y: RegId::RsY,
+    };
+    /// nlerp's per-pixel unit (`ny_*`): combinational, its Newton steps unrolled.
+    pub const PIXEL: RsqrtRows = RsqrtRows {
+        x: RegId::NyX,
+        y0: RegId::NyY0,
+        y2: RegId::NyY2,
+        xy2: RegId::NyXy2,
+        y: RegId::NyY,
+    };
+}
+
+/// A unit built for a design point: its parameters, its rows, their formats and modes, and its
+/// seed ROM (rounded into the `y0` row).
 #[derive(Clone, Debug, PartialEq)]
 pub struct RsqrtUnit {
     spec: Rsqrt,
+    rows: RsqrtRows,
     x: Format,
     y0: Format,
     y2: Format,
@@ -179,16 +269,27 @@ pub struct RsqrtUnit {
 }
 
 impl RsqrtUnit {
-    /// The unit of a design point. `spec.seed_bits` must be in [`SEED_BITS_RANGE`] and
-    /// `spec.iters` in [`ITERS_RANGE`] (the h method's parser enforces both).
+    /// The setup stage's unit (rows `rs_*`) of a design point. `spec.seed_bits` must be in
+    /// [`SEED_BITS_RANGE`] and `spec.iters` in [`ITERS_RANGE`] (the parsers enforce both).
     pub fn new(
         spec: Rsqrt,
         formats: &Formats,
         rounding: Rounding,
         overflow: OverflowMode,
     ) -> RsqrtUnit {
+        RsqrtUnit::with_rows(spec, RsqrtRows::SETUP, formats, rounding, overflow)
+    }
+
+    /// The unit writing `rows` (e.g. [`RsqrtRows::PIXEL`] for nlerp's per-pixel instance).
+    pub fn with_rows(
+        spec: Rsqrt,
+        rows: RsqrtRows,
+        formats: &Formats,
+        rounding: Rounding,
+        overflow: OverflowMode,
+    ) -> RsqrtUnit {
         assert!(SEED_BITS_RANGE.contains(&spec.seed_bits) && ITERS_RANGE.contains(&spec.iters));
-        let y0 = formats[RegId::RsY0];
+        let y0 = formats[rows.y0];
         let rom = (spec.first_index()..1 << spec.seed_bits)
             .map(|i| {
                 let (v, o) = Fx::from_f64_rounded(spec.seed_ideal(i), y0, rounding, overflow)
@@ -198,11 +299,12 @@ impl RsqrtUnit {
             .collect();
         RsqrtUnit {
             spec,
-            x: formats[RegId::RsX],
+            rows,
+            x: formats[rows.x],
             y0,
-            y2: formats[RegId::RsY2],
-            xy2: formats[RegId::RsXy2],
-            y: formats[RegId::RsY],
+            y2: formats[rows.y2],
+            xy2: formats[rows.xy2],
+            y: formats[rows.y],
             rounding,
             overflow,
             rom,
@@ -211,6 +313,11 @@ impl RsqrtUnit {
 
     pub fn spec(&self) -> Rsqrt {
         self.spec
+    }
+
+    /// The rows it writes.
+    pub fn rows(&self) -> RsqrtRows {
+        self.rows
     }
 
     /// The seed ROM: raw words in `rs_y0` for indices `first_index() ..= 2^S - 1`, and whether
@@ -253,7 +360,7 @@ impl RsqrtUnit {
     pub fn seed(&self, x: Exact, r: &mut RsqrtRegs, ovf: &mut SpanOverflow, cycle: u32) {
         let (raw, o) = quantize_raw(x.mant(), x.frac(), self.x, self.rounding, self.overflow);
         r.x = raw;
-        ovf.note(RegId::RsX, cycle, o || raw <= 0);
+        ovf.note(self.rows.x, cycle, o || raw <= 0);
         let Some(n) = self.normalise(raw) else {
             *r = RsqrtRegs {
                 x: raw,
@@ -262,10 +369,10 @@ impl RsqrtUnit {
             return;
         };
         let (y0, rom_o) = self.rom[(n.index - self.spec.first_index()) as usize];
-        ovf.note(RegId::RsY0, cycle, rom_o);
+        ovf.note(self.rows.y0, cycle, rom_o);
         r.y0 = y0;
         r.y = self.q(
-            RegId::RsY,
+            self.rows.y,
             self.y,
             Exact::new(y0, self.y0.frac()),
             ovf,
@@ -280,16 +387,16 @@ impl RsqrtUnit {
         };
         let y = Exact::new(r.y, self.y.frac());
         let yy = y.checked_mul(y).expect(CHECKED);
-        r.y2 = self.q(RegId::RsY2, self.y2, yy, ovf, cycle);
+        r.y2 = self.q(self.rows.y2, self.y2, yy, ovf, cycle);
         let xy2 =
             n.m.checked_mul(Exact::new(r.y2, self.y2.frac()))
                 .expect(CHECKED);
-        r.xy2 = self.q(RegId::RsXy2, self.xy2, xy2, ovf, cycle);
+        r.xy2 = self.q(self.rows.xy2, self.xy2, xy2, ovf, cycle);
         let t = Exact::new(3, 0)
             .checked_sub(Exact::new(r.xy2, self.xy2.frac()))
             .expect(CHECKED);
         let ny = t.checked_mul(y).expect(CHECKED).scale_pow2(-1);
-        r.y = self.q(RegId::RsY, self.y, ny, ovf, cycle);
+        r.y = self.q(self.rows.y, self.y, ny, ovf, cycle);
     }
 
     /// Step 6: the result `rs_y·2^-j`, exact; `None` (+∞) outside the domain.
@@ -298,7 +405,9 @@ impl RsqrtUnit {
         Some(Exact::new(r.y, self.y.frac() + n.j))
     }
 
-    /// The whole unit in one call (every overflow at `cycle`): for a per-pixel use.
+    /// The whole unit in one call (every overflow at `cycle`): for a per-pixel use, where the
+    /// I Newton steps are unrolled stages of one clock's logic (each with its own multipliers,
+    /// all rounding into the same rows' formats; `r` ends with the last stage's values).
     pub fn eval(
         &self,
         x: Exact,
