@@ -287,3 +287,55 @@ fn bad_rsqrt_values_are_errors_naming_the_flag() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("rsqrt 6,1"), "{}", stderr(&o));
 }
+
+/// The rsqrt units are traced: nlerp's per-pixel rows in the iteration scope (group "pixel
+/// rsqrt unit"), the recurrence's rs_* in the setup scope (group "rsqrt unit").
+#[test]
+fn the_methods_rsqrt_units_are_traced() {
+    let dir = tempfile::tempdir().unwrap();
+    for (method, rows, group) in [
+        (
+            "nlerp",
+            &["ny_x", "ny_y0", "ny_y2", "ny_xy2", "ny_y", "ny"][..],
+            "pixel rsqrt unit",
+        ),
+        (
+            "recurrence",
+            &["rs_x", "rs_y0", "rs_y2", "rs_xy2", "rs_y"][..],
+            "rsqrt unit",
+        ),
+    ] {
+        let vcd = dir.path().join(format!("{method}.vcd"));
+        let v = vcd.to_str().unwrap();
+        let o = spanshade(&[
+            "trace",
+            "--out",
+            v,
+            "--method",
+            method,
+            "--nl",
+            "1,0,0",
+            "--np",
+            "0,0.6,0.8",
+            "--len",
+            "12",
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let text = std::fs::read_to_string(&vcd).unwrap();
+        let scope = if method == "nlerp" {
+            "iteration"
+        } else {
+            "setup"
+        };
+        let body = &text[text.find(&format!("$scope module {scope} $end")).unwrap()..];
+        let body = &body[..body.find("$upscope").unwrap()];
+        for r in rows {
+            assert!(
+                body.contains(&format!(" {r} [")),
+                "{method}: {r} in {scope}"
+            );
+        }
+        let gtkw = std::fs::read_to_string(vcd.with_extension("gtkw")).unwrap();
+        assert!(gtkw.contains(group), "{method}: savefile group {group}");
+    }
+}
