@@ -82,7 +82,7 @@ pub fn parse_rsqrt_list(flag: &str, text: &str) -> anyhow::Result<Vec<Rsqrt>> {
             .map(str::trim)
             .filter(|s| !s.is_empty())
             .collect();
-        if nums.len() % 2 != 0 {
+        if !nums.len().is_multiple_of(2) {
             bail!("{flag} `{text}`: expected S,I pairs (e.g. 6,1 or 6,1,8,2 or 6,1;8,2)");
         }
         nums.chunks(2)

@@ -550,8 +550,9 @@ register_table! {
         trace: None, listing: 120, csv: 130,
         rtl: Rtl::NONE,
     }
-    /// The rsqrt unit's input x (for h: 2(1 + r)); `crate::units::rsqrt` has the unit's
-    /// algorithm. The unit's five registers are one set, reused by every Newton step.
+    /// The setup rsqrt unit's input x (for h: 2(1 + r); for the recurrence: sin2);
+    /// `crate::units::rsqrt` has the unit's algorithm. The unit's five registers are one set,
+    /// reused by every Newton step.
     RsX "rs_x" {
         role: Role::Setup, shape: Shape::Scalar, uses: Uses::RsqrtUnit, reset: 0,
         frac: u(3),
@@ -608,7 +609,8 @@ register_table! {
         rtl: banks(at(310, &["v"]), None),
         trace: Some(TraceGroup::Setup), listing: 13, csv: 150,
     }
-    /// Recurrence: 1/sinψ = rsqrt(1 − r²) (0 where 1 − r² <= 0: no second direction).
+    /// Recurrence: 1/sinψ = q(rs_y·2^-j), the setup rsqrt unit's output for 1 − r² (0 where
+    /// 1 − r² <= 0: no second direction).
     Isin "isin" {
         role: Role::Setup, shape: Shape::Scalar, uses: RECURRENCE, reset: 0,
         frac: u(12),
