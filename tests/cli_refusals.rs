@@ -203,3 +203,49 @@ fn trace_of_one_span_refuses_workload_flags() {
     let o = spanshade(&one);
     assert!(o.status.success(), "{}", stderr(&o));
 }
+
+/// `spanshade config`'s TOML without the `[formats]` lines whose name `drop` picks.
+fn config_without(dir: &std::path::Path, drop: &[&str]) -> std::path::PathBuf {
+    let text = stdout(&spanshade(&["config"]));
+    let kept: Vec<&str> = text
+        .lines()
+        .filter(|l| !drop.iter().any(|d| l.starts_with(&format!("{d} = "))))
+        .collect();
+    let p = dir.join("design.toml");
+    std::fs::write(&p, kept.join("\n") + "\n").unwrap();
+    p
+}
+
+#[test]
+fn a_design_toml_without_the_formats_of_registers_it_does_not_compute_loads() {
+    let dir = tempfile::tempdir().unwrap();
+    // the default design point (quadratic, cheb2, fdiff) has no rsqrt unit, nlerp or recurrence
+    let p = config_without(
+        dir.path(),
+        &["rs_x", "rs_y0", "rs_y2", "rs_xy2", "rs_y", "cos", "k"],
+    );
+    let o = spanshade(&["config", "--config", p.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    // filled as the default design point's: the same bytes as `spanshade config`
+    assert_eq!(stdout(&o), stdout(&spanshade(&["config"])));
+}
+
+#[test]
+fn a_design_toml_without_a_format_it_uses_is_an_error_naming_register_and_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = config_without(dir.path(), &["W"]);
+    let o = spanshade(&[
+        "sweep",
+        "--config",
+        p.to_str().unwrap(),
+        "--spans",
+        "2",
+        "-q",
+    ]);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("design.toml") && err.contains("missing the format of register W"),
+        "{err}"
+    );
+}

@@ -10,7 +10,8 @@ use std::fmt;
 use std::ops::{Index, IndexMut};
 
 /// The format of every register, indexed by [`RegId`]. In TOML, a `[formats]` table keyed by
-/// register name, in table order; every register must be given.
+/// register name, in table order; every register must be given (in a design point's TOML, only
+/// those it computes: `config/from_toml.rs`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Formats([Format; NREG]);
 
@@ -123,15 +124,19 @@ impl Serialize for Formats {
     }
 }
 
-impl<'de> Deserialize<'de> for Formats {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Formats, D::Error> {
-        struct FormatsVisitor;
-        impl<'de> Visitor<'de> for FormatsVisitor {
-            type Value = Formats;
+/// `[formats]` as written, any register left out (see `config/from_toml.rs` for which may be).
+/// Unknown and repeated names are refused.
+pub(super) struct PartialFormats(pub(super) [Option<Format>; NREG]);
+
+impl<'de> Deserialize<'de> for PartialFormats {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<PartialFormats, D::Error> {
+        struct PartialVisitor;
+        impl<'de> Visitor<'de> for PartialVisitor {
+            type Value = PartialFormats;
             fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
                 f.write_str("a table of register formats")
             }
-            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Formats, A::Error> {
+            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<PartialFormats, A::Error> {
                 let mut got: [Option<Format>; NREG] = [None; NREG];
                 while let Some(key) = map.next_key::<String>()? {
                     let i = NAMES
@@ -143,14 +148,22 @@ impl<'de> Deserialize<'de> for Formats {
                     }
                     got[i] = Some(map.next_value()?);
                 }
-                let mut out = [Format::unsigned(1, 0); NREG];
-                for (i, g) in got.into_iter().enumerate() {
-                    out[i] = g.ok_or_else(|| de::Error::missing_field(NAMES[i]))?;
-                }
-                Ok(Formats(out))
+                Ok(PartialFormats(got))
             }
         }
-        d.deserialize_struct("Formats", &NAMES, FormatsVisitor)
+        d.deserialize_struct("Formats", &NAMES, PartialVisitor)
+    }
+}
+
+/// A `[formats]` table on its own: every register required.
+impl<'de> Deserialize<'de> for Formats {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Formats, D::Error> {
+        let got = PartialFormats::deserialize(d)?.0;
+        let mut out = [Format::unsigned(1, 0); NREG];
+        for (i, g) in got.into_iter().enumerate() {
+            out[i] = g.ok_or_else(|| de::Error::missing_field(NAMES[i]))?;
+        }
+        Ok(Formats(out))
     }
 }
 

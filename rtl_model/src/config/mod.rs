@@ -4,6 +4,7 @@
 
 mod dt;
 mod formats;
+mod from_toml;
 mod h_method;
 mod iter_method;
 mod method;
@@ -32,9 +33,10 @@ pub const MAX_LEN_LIMIT: u32 = 1 << 24;
 pub const DEFAULT_FRAC: u32 = 14;
 pub const DEFAULT_MAX_LEN: u32 = 256;
 
-/// A complete design point of the datapath.
+/// A complete design point of the datapath. Read from TOML through `config/from_toml.rs`
+/// (`[formats]` may leave out the registers the design point does not compute).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, try_from = "from_toml::RawConfig")]
 pub struct DatapathConfig {
     /// Longest span the unit accepts (the pixel counter counts 0 ..= max_len - 1).
     pub max_len: u32,
