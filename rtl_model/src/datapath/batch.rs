@@ -70,21 +70,14 @@ impl Datapath {
     }
 
     /// The setup stage alone: the span's setup registers after its last setup step. In plain
-    /// `i64` where the formats bound every intermediate (`setup_narrow.rs`), else in checked
-    /// `i64` where this span's fit (`setup64.rs`), else by the cycle driver's steps.
+    /// `i64` (or `i128`) where the formats bound every intermediate (`setup_narrow.rs`), else
+    /// by the cycle driver's steps.
     #[inline]
     pub fn run_setup(&self, input: &SpanInput, span: u64) -> SetupRegs {
         if let Some(narrow) = &self.narrow {
             return narrow.run_regs(self, input, span);
         }
-        let latched = SetupRegs::accept(input, span);
-        if self.setup64 {
-            let mut s = latched;
-            if self.setup_i64(&mut s).is_some() {
-                return s;
-            }
-        }
-        self.run_setup_steps(latched)
+        self.run_setup_steps(SetupRegs::accept(input, span))
     }
 
     /// The general setup: the cycle driver's steps, one after another, in `i128`.

@@ -121,7 +121,6 @@ mod recurrence;
 mod regs;
 mod rsqrt_use;
 mod setup;
-mod setup64;
 mod setup_narrow;
 mod span;
 
@@ -214,10 +213,8 @@ pub struct Datapath {
     add_wd: adder::Adder,
     /// The recurrence's CORDIC constants (arctangent ROM, 1/gain), raw in their formats.
     cordic: recurrence::Cordic,
-    /// The batch driver's setup may run in checked `i64` (every format fits; see `setup64.rs`).
-    setup64: bool,
-    /// The batch driver's setup in unchecked `i64`, where the formats bound every
-    /// intermediate (`setup_narrow.rs`); it comes first.
+    /// The batch driver's setup in unchecked `i64` (or `i128`), where the formats bound every
+    /// intermediate (`setup_narrow.rs`); elsewhere the batch driver runs the general steps.
     narrow: Option<setup_narrow::NarrowSetup>,
     /// The fdiff loop this design point runs.
     fdiff: iterate::FdiffLoop,
@@ -279,14 +276,12 @@ impl Datapath {
             rsqrt,
             schedule,
             cordic,
-            setup64: false,
             narrow: None,
             fdiff: iterate::FdiffLoop::Wide,
         };
         dp.fdiff = iterate::FdiffLoop::plan(&dp.cfg.formats, &dp.add_nw, &dp.add_wd, dp.rounding);
         // the narrow setups are the quadratic's alone; the other methods take the general steps
         let quadratic = dp.cfg.method == Method::Quadratic;
-        dp.setup64 = quadratic && dp.setup_fits_i64() && setup_narrow::knows_h(&dp.cfg.h);
         dp.narrow = if quadratic {
             setup_narrow::NarrowSetup::plan(&dp)
         } else {

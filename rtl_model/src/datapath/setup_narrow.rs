@@ -1,7 +1,6 @@
 //! The setup stage in plain `i64`, planned once per design point (the batch driver's fast path).
 //!
-//! `setup64.rs` checks every operation of every span. This path checks the design point
-//! instead: from the register formats alone (magnitude bounds, the rules of `config::widths`),
+//! The design point is checked, not each span: from the register formats alone (magnitude bounds, the rules of `config::widths`),
 //! every exact intermediate of every span has at most 62 bits of magnitude (or 126: then the
 //! same code runs in `i128`, for wide fraction counts), so the steps run as straight-line
 //! unchecked arithmetic with every alignment shift, rounding shift and range worked out when
@@ -18,7 +17,7 @@
 use super::adder::{rounding_code, EVEN, NEAREST, TRUNC};
 use super::{Datapath, SetupRegs, SetupStep, SpanInput, SpanOverflow};
 use crate::config::{HMethod, RegId};
-use crate::fixed_point::{quantize_raw, Format, OverflowMode, Rounding};
+use crate::fixed_point::{quantize_raw, reciprocal_raw, Format, OverflowMode, Rounding};
 use std::ops::{Add, BitAnd, Mul, Shl, Shr, Sub};
 
 /// The integer the steps run in: `i64`, or `i128` where an intermediate needs more.
@@ -228,7 +227,7 @@ enum HPlan {
 impl HPlan {
     /// The h methods this path knows. No wildcard arm, on purpose: a new h method must be
     /// placed here, as its own plan or as `None` (the general steps), and cannot take this
-    /// path by accident. `setup64.rs` asks the same question.
+    /// path by accident.
     fn of(dp: &Datapath, r: Bound) -> Option<HPlan> {
         match &dp.config().h {
             HMethod::Exact => Some(HPlan::Exact),
@@ -249,19 +248,6 @@ impl HPlan {
                 })
             }
         }
-    }
-}
-
-/// Whether the setup stage's h method is one the `i64` setup paths implement.
-pub(super) fn knows_h(h: &HMethod) -> bool {
-    match h {
-        HMethod::Exact
-        | HMethod::Cheb2
-        | HMethod::Cheb3
-        | HMethod::Poly(_)
-        | HMethod::Fitted(_) => true,
-        // the rsqrt unit's steps are the general path's (units/rsqrt.rs)
-        HMethod::Rsqrt { .. } => false,
     }
 }
 
@@ -476,9 +462,38 @@ impl NarrowSetup {
     }
 }
 
+impl Datapath {
+    /// The reciprocal ROM's entry for the span's length, by `u64` division where the format
+    /// allows (the same rounding of the exact rational as `reciprocal_raw`).
+    #[inline(always)]
+    pub(super) fn dt_rom(&self, len: u32, ovf: &mut SpanOverflow, cycle: u32) -> i128 {
+        if len < 2 {
+            return 0;
+        }
+        let fmt = self.format(RegId::Dt);
+        let d = (len - 1) as u64;
+        let f = fmt.frac();
+        if (0..63).contains(&f) {
+            let num = 1u64 << f;
+            let (q, rem) = (num / d, num % d);
+            let up = match self.rounding {
+                Rounding::Trunc => false,
+                Rounding::Nearest => rem >= d - rem,
+                Rounding::Even => rem > d - rem || (rem == d - rem && q & 1 == 1),
+            };
+            let q = q + up as u64;
+            if q <= fmt.max_raw() as u64 {
+                return q as i128;
+            }
+        }
+        let (raw, o) = reciprocal_raw(d, fmt, self.rounding, self.overflow);
+        ovf.note(RegId::Dt, cycle, o);
+        raw
+    }
+}
+
 #[cfg(test)]
 mod tests {
-    use super::super::setup64::tests::design_point;
     use crate::config::{DatapathConfig, HMethod, RegId};
     use crate::datapath::{SetupRegs, SpanInput};
     use crate::fixed_point::{Format, OverflowMode, Rounding};
@@ -519,6 +534,41 @@ mod tests {
             .prop_filter("planned narrow", |c| {
                 Datapath::new(c.clone()).is_ok_and(|dp| dp.narrow.is_some())
             })
+    }
+
+    /// Design points around the `--frac` shorthand with every register's width and fraction
+    /// moved at random: narrow ones overflow, wide ones (up to 62 bits, and past it, where the
+    /// i64 path is off) make the checked arithmetic fall back.
+    fn design_point() -> impl Strategy<Value = DatapathConfig> {
+        (
+            2u32..=30,
+            1u32..=2000,
+            prop::sample::select(vec![
+                HMethod::Exact,
+                HMethod::Cheb2,
+                HMethod::Cheb3,
+                HMethod::Poly(vec![0.70, -0.29, 0.09, 0.01]),
+            ]),
+            prop::sample::select(Rounding::ALL.to_vec()),
+            prop::sample::select(OverflowMode::ALL.to_vec()),
+            prop::collection::vec((-8i32..=30, -6i32..=28), RegId::ALL.len()),
+        )
+            .prop_map(|(frac, max_len, h, rounding, overflow, tweaks)| {
+                let mut cfg = DatapathConfig::from_frac(frac, None, None, max_len).unwrap();
+                cfg.h = h;
+                cfg.rounding = rounding;
+                cfg.overflow = overflow;
+                for (reg, (dw, df)) in RegId::ALL.into_iter().zip(tweaks) {
+                    let f = cfg.formats.get(reg);
+                    let w = (f.width() as i32 + dw).clamp(2, 64) as u32;
+                    let fr = f.frac() + df;
+                    if let Ok(nf) = Format::new(f.is_signed(), w, fr) {
+                        cfg.formats.set(reg, nf);
+                    }
+                }
+                cfg
+            })
+            .prop_filter("buildable", |c| Datapath::new(c.clone()).is_ok())
     }
 
     /// Any raw inputs of the `in` format (not only unit vectors) and any length.
