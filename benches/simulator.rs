@@ -25,27 +25,38 @@ fn spans_up_to(max_len: u32) -> Vec<SpanF64> {
     .spans()
 }
 
+/// `x · 2^by`: a left shift, or an arithmetic right shift for a negative `by` (a register with
+/// fewer fraction bits than its source: a plain `<<` by a negative amount is an overflow).
+#[inline(always)]
+fn shifted(x: i64, by: i32) -> i64 {
+    if by >= 0 {
+        x << by
+    } else {
+        x >> -by
+    }
+}
+
 /// N += W; W += D per component in plain i64, from the model's own setup registers: what the
-/// loop costs with no quantization, overflow check or accounting.
+/// loop costs with no quantization, overflow check or accounting. Each addend is brought to
+/// its sum's binary point by [`shifted`], whichever of the two has more fraction bits.
 fn plain_fdiff(dp: &Datapath, inputs: &[SpanInput]) -> i64 {
     let mut sum = 0i64;
-    let shift = dp.format(RegId::N).frac() - dp.format(RegId::W).frac();
-    let dshift = dp.format(RegId::W).frac() - dp.format(RegId::D).frac();
+    let frac = |r: RegId| dp.format(r).frac();
+    let (n0shift, shift, dshift) = (
+        frac(RegId::N) - frac(RegId::Q),
+        frac(RegId::N) - frac(RegId::W),
+        frac(RegId::W) - frac(RegId::D),
+    );
     for s in inputs {
         let r = dp.run_setup(s, 0);
-        let mut n =
-            r.q.map(|q| (q as i64) << (dp.format(RegId::N).frac() - dp.format(RegId::Q).frac()));
+        let mut n = r.q.map(|q| shifted(q as i64, n0shift));
         let mut w = r.w0.map(|x| x as i64);
         let d = r.d.map(|x| x as i64);
         for _ in 0..s.len {
             sum = sum.wrapping_add(n[0] ^ n[1] ^ n[2]);
             for c in 0..3 {
-                n[c] += w[c] << shift;
-                w[c] += if dshift >= 0 {
-                    d[c] << dshift
-                } else {
-                    d[c] >> -dshift
-                };
+                n[c] += shifted(w[c], shift);
+                w[c] += shifted(d[c], dshift);
             }
         }
     }
