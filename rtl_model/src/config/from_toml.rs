@@ -15,6 +15,7 @@ use super::{
     DatapathConfig, HMethod, IterMethod, Method, DEFAULT_FRAC, DEFAULT_MAX_LEN, MAX_LEN_LIMIT,
 };
 use crate::fixed_point::{OverflowMode, Rounding};
+use crate::units::Rsqrt;
 use serde::Deserialize;
 
 /// The TOML's fields as written, before the left-out formats are filled.
@@ -26,6 +27,8 @@ pub(super) struct RawConfig {
     iter: IterMethod,
     #[serde(default)]
     method: Method,
+    #[serde(default)]
+    rsqrt: Option<Rsqrt>,
     rounding: Rounding,
     overflow: OverflowMode,
     formats: PartialFormats,
@@ -47,6 +50,7 @@ impl TryFrom<RawConfig> for DatapathConfig {
             h: raw.h,
             iter: raw.iter,
             method: raw.method,
+            rsqrt: raw.rsqrt,
             rounding: raw.rounding,
             overflow: raw.overflow,
             formats: fill,
