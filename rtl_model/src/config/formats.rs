@@ -10,7 +10,8 @@ use std::fmt;
 use std::ops::{Index, IndexMut};
 
 /// The format of every register, indexed by [`RegId`]. In TOML, a `[formats]` table keyed by
-/// register name, in table order; every register must be given.
+/// register name, in table order; every register must be given (in a design point's TOML, only
+/// those it computes: `config/from_toml.rs`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Formats([Format; NREG]);
 
@@ -56,7 +57,8 @@ impl Formats {
     ///
     /// With F = 14 and max_len 256: in, r, h s16f14; coef s15f14; S, G, P s17f14; Q s16f14;
     /// dt, t u15f14; A s18f14; W s25f22; D s33f30; N s24f22; the rsqrt unit's rs_x u17f14,
-    /// rs_xy2 u16f14, rs_y0, rs_y2, rs_y u15f14.
+    /// rs_xy2 u16f14, rs_y0, rs_y2, rs_y u15f14; nlerp's per-pixel unit ny_x, ny_y0, ny_y2,
+    /// ny_y u23f22, ny_xy2 u24f22 and its output ny u25f22.
     pub fn from_frac(
         frac: u32,
         guard_w: Option<u32>,
@@ -123,15 +125,19 @@ impl Serialize for Formats {
     }
 }
 
-impl<'de> Deserialize<'de> for Formats {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Formats, D::Error> {
-        struct FormatsVisitor;
-        impl<'de> Visitor<'de> for FormatsVisitor {
-            type Value = Formats;
+/// `[formats]` as written, any register left out (see `config/from_toml.rs` for which may be).
+/// Unknown and repeated names are refused.
+pub(super) struct PartialFormats(pub(super) [Option<Format>; NREG]);
+
+impl<'de> Deserialize<'de> for PartialFormats {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<PartialFormats, D::Error> {
+        struct PartialVisitor;
+        impl<'de> Visitor<'de> for PartialVisitor {
+            type Value = PartialFormats;
             fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
                 f.write_str("a table of register formats")
             }
-            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Formats, A::Error> {
+            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<PartialFormats, A::Error> {
                 let mut got: [Option<Format>; NREG] = [None; NREG];
                 while let Some(key) = map.next_key::<String>()? {
                     let i = NAMES
@@ -143,14 +149,22 @@ impl<'de> Deserialize<'de> for Formats {
                     }
                     got[i] = Some(map.next_value()?);
                 }
-                let mut out = [Format::unsigned(1, 0); NREG];
-                for (i, g) in got.into_iter().enumerate() {
-                    out[i] = g.ok_or_else(|| de::Error::missing_field(NAMES[i]))?;
-                }
-                Ok(Formats(out))
+                Ok(PartialFormats(got))
             }
         }
-        d.deserialize_struct("Formats", &NAMES, FormatsVisitor)
+        d.deserialize_struct("Formats", &NAMES, PartialVisitor)
+    }
+}
+
+/// A `[formats]` table on its own: every register required.
+impl<'de> Deserialize<'de> for Formats {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Formats, D::Error> {
+        let got = PartialFormats::deserialize(d)?.0;
+        let mut out = [Format::unsigned(1, 0); NREG];
+        for (i, g) in got.into_iter().enumerate() {
+            out[i] = g.ok_or_else(|| de::Error::missing_field(NAMES[i]))?;
+        }
+        Ok(Formats(out))
     }
 }
 
@@ -176,7 +190,7 @@ mod tests {
             "s16f14 s16f14 s16f14 s15f14 s17f14 s17f14 s17f14 s16f14 u15f14 s25f22 s33f30 \
              s24f22 u15f14 s18f14 u17f14 u15f14 u15f14 u16f14 u15f14 s16f14 s24f22 u26f14 \
              u23f22 s32f30 s32f30 s25f22 s25f22 s32f30 s24f22 s24f22 s25f22 s32f30 s24f22 \
-             s32f30 u23f22 u25f22"
+             s32f30 u23f22 u23f22 u23f22 u24f22 u23f22 u25f22"
         );
         for r in RegId::ALL {
             let mut g = f;
