@@ -275,6 +275,12 @@ fn sweep_cost_gates_ranks_by_synthesized_cells_and_compares_with_bits() {
         err.contains("gates, max err_vec"),
         "the answer is in gates: {err}"
     );
+    assert!(
+        err.contains("gates flow cells by stage: setup ")
+            && err.contains(", iteration ")
+            && err.contains("Yosys 0."),
+        "the answer's cells per stage: {err}"
+    );
     assert_eq!(std::fs::read_dir(cache.path()).unwrap().count(), 2);
 }
 
@@ -419,28 +425,27 @@ fn optimize_cost_gates_reports_synthesized_cells_no_worse_than_a_wider_neighbour
     let dir = tempfile::tempdir().unwrap();
     let cache = dir.path().join("cache");
     let toml = dir.path().join("answer.toml");
+    let args = [
+        "optimize",
+        "--cost",
+        "gates",
+        "--h",
+        "cheb2",
+        "--frac",
+        "4",
+        "--free",
+        "N",
+        "--max-len",
+        "4",
+        "--spans",
+        "20",
+        "--target-lsb8",
+        "40",
+        "--quiet",
+    ];
     let o = cmd()
-        .args([
-            "optimize",
-            "--cost",
-            "gates",
-            "--h",
-            "cheb2",
-            "--frac",
-            "4",
-            "--free",
-            "N",
-            "--max-len",
-            "4",
-            "--spans",
-            "20",
-            "--target-lsb8",
-            "40",
-            "--format",
-            "json",
-            "--quiet",
-            "--output",
-        ])
+        .args(args)
+        .args(["--format", "json", "--output"])
         .arg(&toml)
         .arg("--cache-dir")
         .arg(&cache)
@@ -474,6 +479,27 @@ fn optimize_cost_gates_reports_synthesized_cells_no_worse_than_a_wider_neighbour
     assert!(
         alt >= cost,
         "--fmt {wider}: {alt} gates < the answer's {cost}"
+    );
+    let cached = std::fs::read_dir(&cache).unwrap().count();
+    // The same run again (every synthesis cached) with CSV: the summary on stderr names the
+    // answer's cells per stage.
+    let o = cmd()
+        .args(args)
+        .args(["--format", "csv", "--cache-dir"])
+        .arg(&cache)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(
+        err.contains(&format!("cost: {cost} gates"))
+            && err.contains("the answer, gates flow cells by stage: setup "),
+        "{err}"
+    );
+    assert_eq!(
+        std::fs::read_dir(&cache).unwrap().count(),
+        cached,
+        "no new synthesis"
     );
 }
 

@@ -95,3 +95,28 @@ pub fn flow_notes(flows: &[Flow]) -> Vec<String> {
         })
         .collect()
 }
+
+/// One line of `a`'s cells per stage, for the answers of `sweep` and `optimize` under
+/// `--cost gates|lut`: `what` names the design point.
+pub fn stage_line(what: &str, a: &Area) -> String {
+    let unit = match a.flow {
+        Flow::Gates => "cells",
+        Flow::Lut => "LUT4s",
+    };
+    let one = |s: &StageCells| {
+        let n = match a.flow {
+            Flow::Gates => s.registers + s.logic,
+            Flow::Lut => s.luts.unwrap_or(0),
+        };
+        format!("{} {n} ({} flip-flops)", s.stage, s.registers)
+    };
+    let stages: Vec<String> = a.stages.iter().map(one).collect();
+    format!(
+        "{what}, {} flow {unit} by stage: {}; total {} ({} flip-flops); {}\n",
+        a.flow.name(),
+        stages.join(", "),
+        a.cost(),
+        a.registers(),
+        a.yosys
+    )
+}

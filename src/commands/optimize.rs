@@ -174,7 +174,12 @@ pub fn run(a: OptimizeArgs) -> anyhow::Result<()> {
         r
     })?;
     let toml = outcome.config.to_toml_string();
-    let text = summary_text(&outcome.summary);
+    let mut text = summary_text(&outcome.summary);
+    if let Some(flow) = a.cost.cost.flow() {
+        // the answer was synthesized by the search: this reads the cache
+        let area = crate::area::area(&outcome.config, flow, &a.cost.synth)?;
+        text += &crate::area::report::stage_line("the answer", &area);
+    }
     let bytes = match a.format {
         OutputFormat::Table => {
             let mut b = render(OutputFormat::Table, &table_rows(&outcome.registers))?;

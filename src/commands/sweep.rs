@@ -300,6 +300,32 @@ fn synthesize(
     Ok(Some((a.cost.cost, costs)))
 }
 
+/// Under `--cost gates|lut`, the cheapest design point meeting the target, cell counts per
+/// stage (from the synthesis cache: it was synthesized before the sweep measured).
+fn cheapest_by_stage(a: &SweepArgs, plan: &SweepPlan, rows: &[SweepRow]) -> anyhow::Result<String> {
+    let (Some(flow), Some(_)) = (a.cost.cost.flow(), plan.target) else {
+        return Ok(String::new());
+    };
+    let pts: Vec<(u64, f64)> = rows.iter().map(|r| (r.cost(), r.max_err_vec)).collect();
+    let meets: Vec<bool> = rows.iter().map(|r| r.meets_target == Some(true)).collect();
+    let Some(i) = crate::sweep::pareto::cheapest(&pts, &meets) else {
+        return Ok(String::new());
+    };
+    let Some(point) = plan
+        .points
+        .iter()
+        .find(|p| format!("dp{:03}", p.index) == rows[i].config)
+    else {
+        return Ok(String::new());
+    };
+    let cfg = &point.cfg;
+    let area = crate::area::area(cfg, flow, &a.cost.synth)?;
+    Ok(crate::area::report::stage_line(
+        &format!("cheapest meeting the target ({})", rows[i].config),
+        &area,
+    ))
+}
+
 /// The whole output in `format`, with the answer lines under a table.
 pub fn render_rows(
     format: OutputFormat,
@@ -399,6 +425,7 @@ fn execute(a: &SweepArgs, plan: &SweepPlan) -> anyhow::Result<()> {
                 let bits: Vec<u64> = rows.iter().map(|r| r.cost_bits).collect();
                 let syn: Vec<u64> = rows.iter().map(|r| r.cost()).collect();
                 ans += &crate::area::compare::report(model.name(), &labels, &bits, &syn, 5);
+                ans += &cheapest_by_stage(a, plan, &rows)?;
             }
             ans
         }
