@@ -5,6 +5,7 @@
 //! This module returns text; writing it to files, and running simulators on it, belongs to the
 //! caller.
 
+mod method;
 mod net;
 mod readme;
 mod testbench;
@@ -84,13 +85,15 @@ pub enum RtlError {
 /// a dt ROM of reasonable size.
 pub fn check_buildable(dp: &Datapath) -> Result<(), RtlError> {
     let cfg = dp.config();
-    if cfg.method != crate::config::Method::Quadratic {
+    let quadratic = cfg.method == crate::config::Method::Quadratic;
+    if !quadratic && std::env::var_os("SPANSHADE_RTL_STANDIN").is_none() {
         return Err(RtlError::Method(cfg.method));
     }
-    if cfg.h == HMethod::Exact {
+    // h is the quadratic's alone (the other methods carry it unused)
+    if quadratic && cfg.h == HMethod::Exact {
         return Err(RtlError::ExactH);
     }
-    if cfg.h.rsqrt().is_some() {
+    if quadratic && cfg.h.rsqrt().is_some() {
         return Err(RtlError::RsqrtH(cfg.h.to_string()));
     }
     if cfg.max_len > RTL_MAX_LEN {
