@@ -62,7 +62,12 @@ fn assert_passes_in_full(set: &Path) {
     let compared = |stem: &str| c.iter().find(|(n, ..)| n == stem).map(|x| x.1);
     assert_eq!(compared("n"), Some(3 * m.pixels as u64), "{}", v.log);
     for (name, cmp, mis) in &c {
-        assert!(*cmp > 0 && *mis == 0, "{}: {name}\n{}", set.display(), v.log);
+        assert!(
+            *cmp > 0 && *mis == 0,
+            "{}: {name}\n{}",
+            set.display(),
+            v.log
+        );
     }
     // every per-span golden file but the inputs is compared (the setup bank, the cycles, the flags)
     for f in std::fs::read_dir(set).unwrap() {
@@ -123,7 +128,10 @@ fn the_committed_method_sets_pass_in_full() {
         for name in ["nlerp", "recurrence"] {
             s.spawn(move || {
                 let set = committed(name);
-                assert_ne!(read_manifest(&set).unwrap().design.method, Method::Quadratic);
+                assert_ne!(
+                    read_manifest(&set).unwrap().design.method,
+                    Method::Quadratic
+                );
                 assert_passes_in_full(&set);
             });
         }
@@ -138,25 +146,85 @@ fn generated_method_sets_pass_at_other_formats_and_modes() {
     let cases: [&[&str]; 5] = [
         // wide angles and short spans: r < 0 and θ > π/2 (len 2), near-antiparallel normals
         &[
-            "--method", "recurrence", "--frac", "10", "--rounding", "trunc", "--overflow",
-            "wrap", "--max-angle", "178", "--max-len", "5", "--spans", "300", "--seed", "7",
+            "--method",
+            "recurrence",
+            "--frac",
+            "10",
+            "--rounding",
+            "trunc",
+            "--overflow",
+            "wrap",
+            "--max-angle",
+            "178",
+            "--max-len",
+            "5",
+            "--spans",
+            "300",
+            "--seed",
+            "7",
         ],
         &[
-            "--method", "recurrence", "--frac", "20", "--rounding", "even", "--max-angle", "60",
-            "--max-len", "200", "--spans", "30", "--seed", "3",
+            "--method",
+            "recurrence",
+            "--frac",
+            "20",
+            "--rounding",
+            "even",
+            "--max-angle",
+            "60",
+            "--max-len",
+            "200",
+            "--spans",
+            "30",
+            "--seed",
+            "3",
         ],
         // an N too narrow for 1.0: overflows, saturated
         &[
-            "--method", "recurrence", "--frac", "12", "--fmt", "N=s13f12", "--max-angle",
-            "120", "--spans", "80", "--seed", "5",
+            "--method",
+            "recurrence",
+            "--frac",
+            "12",
+            "--fmt",
+            "N=s13f12",
+            "--max-angle",
+            "120",
+            "--spans",
+            "80",
+            "--seed",
+            "5",
         ],
         &[
-            "--method", "nlerp", "--frac", "8", "--rounding", "trunc", "--overflow", "wrap",
-            "--max-angle", "179", "--max-len", "9", "--spans", "300", "--seed", "11",
+            "--method",
+            "nlerp",
+            "--frac",
+            "8",
+            "--rounding",
+            "trunc",
+            "--overflow",
+            "wrap",
+            "--max-angle",
+            "179",
+            "--max-len",
+            "9",
+            "--spans",
+            "300",
+            "--seed",
+            "11",
         ],
         &[
-            "--method", "nlerp", "--frac", "18", "--rounding", "even", "--fmt", "N=s19f18",
-            "--spans", "80", "--seed", "2",
+            "--method",
+            "nlerp",
+            "--frac",
+            "18",
+            "--rounding",
+            "even",
+            "--fmt",
+            "N=s19f18",
+            "--spans",
+            "80",
+            "--seed",
+            "2",
         ],
     ];
     let sets: Vec<tempfile::TempDir> = cases.iter().map(|a| generate(a)).collect();
@@ -172,8 +240,8 @@ fn generated_method_sets_pass_at_other_formats_and_modes() {
     let r = words(&set(0), "r.hex", f(RegId::R));
     let th = words(&set(0), "th.hex", f(RegId::Th));
     let sin2 = words(&set(0), "sin2.hex", f(RegId::Sin2));
-    let half_pi = (std::f64::consts::FRAC_PI_2 * 2f64.powi(m.design.formats[RegId::Th].frac()))
-        as i128;
+    let half_pi =
+        (std::f64::consts::FRAC_PI_2 * 2f64.powi(m.design.formats[RegId::Th].frac())) as i128;
     assert!(r.iter().any(|&x| x < 0), "no span with r < 0");
     assert!(th.iter().any(|&x| x > half_pi), "no span with θ > π/2");
     assert!(sin2.iter().any(|&x| x <= 0), "no span with sin2 <= 0");

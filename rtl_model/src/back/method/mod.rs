@@ -11,6 +11,7 @@
 
 mod nlerp;
 mod recurrence;
+pub(crate) mod rsqrt;
 mod standin;
 
 use super::net::{Net, Nets, Quantized};

@@ -146,10 +146,7 @@ pub(super) fn setup_step(e: &impl Emitter, nets: &mut Nets, k: usize, step: Setu
             arm.write("s_cx", either(&rneg, &cx_sp.bits, &cx_r.bits));
             arm.write("s_cy", either(&rneg, &cy_nr.bits, &cy_sp.bits));
             let fz = f(RegId::Cz);
-            arm.write(
-                "s_cz",
-                either(&rneg, &word(fz, cs.half_pi), &word(fz, 0)),
-            );
+            arm.write("s_cz", either(&rneg, &word(fz, cs.half_pi), &word(fz, 0)));
             arm.flag(RegId::Cx, either(&rneg, &cx_sp.ovf, &cx_r.ovf));
             arm.flag(RegId::Cy, either(&rneg, &cy_nr.ovf, &cy_sp.ovf));
             arm.flag(RegId::Cz, format!("{rneg} & {}", bit(cs.ovf_z)));
@@ -179,14 +176,8 @@ pub(super) fn setup_step(e: &impl Emitter, nets: &mut Nets, k: usize, step: Setu
             let qzm = e.quant(nets, "q_thzm", &zm, RegId::Cz);
             let (fx, fy) = (f(RegId::Cx), f(RegId::Cy));
             arm.write("s_cz", either(&big, &qzm.bits, &qz.bits));
-            arm.write(
-                "s_cx",
-                either(&big, &word(fx, 0), &word(fx, cs.inv_gain_x)),
-            );
-            arm.write(
-                "s_cy",
-                either(&big, &word(fy, cs.inv_gain_y), &word(fy, 0)),
-            );
+            arm.write("s_cx", either(&big, &word(fx, 0), &word(fx, cs.inv_gain_x)));
+            arm.write("s_cy", either(&big, &word(fy, cs.inv_gain_y), &word(fy, 0)));
             arm.flag(
                 RegId::Cz,
                 format!("{} | {} | ({big} & {})", qz.ovf, bit(cs.ovf_z), qzm.ovf),
@@ -293,12 +284,7 @@ fn cordic(e: &impl Emitter, nets: &mut Nets, cs: &Constants, arm: &mut Arm) {
             nets,
             name,
             size,
-            &format!(
-                "{{{{{}{{{}}}}}, {}}} << {sh}",
-                n - 1,
-                neg(v),
-                v.name
-            ),
+            &format!("{{{{{}{{{}}}}}, {}}} << {sh}", n - 1, neg(v), v.name),
             "·2^-i",
         )
     };
@@ -351,10 +337,7 @@ pub(super) fn iteration(e: &impl Emitter, nets: &mut Nets) -> IterArms {
     let more = nets.bits(
         "rec_more",
         1,
-        &format!(
-            "({{1'b0, i_next}} + {}'d1) < {{1'b0, it_len}}",
-            lw + 1
-        ),
+        &format!("({{1'b0, i_next}} + {}'d1) < {{1'b0, it_len}}", lw + 1),
         "pixel k + 2 exists",
     );
     let cos = nets.view("it_cos", f(RegId::Cos));

@@ -10,7 +10,13 @@ use crate::fixed_point::Rounding;
 use std::fmt::Write;
 
 /// `q_dst(1/sqrt(x))` for `x > 0` (the caller handles `x <= 0`), saturating.
-pub(super) fn rsqrt(e: &impl Emitter, nets: &mut Nets, name: &str, x: &Net, dst: RegId) -> Quantized {
+pub(super) fn rsqrt(
+    e: &impl Emitter,
+    nets: &mut Nets,
+    name: &str,
+    x: &Net,
+    dst: RegId,
+) -> Quantized {
     let f = e.fmt(dst);
     let w = f.width();
     let max = f.max_raw();
