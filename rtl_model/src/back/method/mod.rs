@@ -150,3 +150,37 @@ fn dt_rom(e: &impl Emitter, arm: &mut Arm) {
     arm.write("s_dt", format!("dt_rom[{}:0]", w - 1));
     arm.flag(RegId::Dt, format!("dt_rom[{w}]"));
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::config::{intermediates, Method};
+    use crate::{Datapath, DatapathConfig};
+
+    /// Every intermediate of a method's widths table (what the bits cost model counts) is a
+    /// wire of exactly that width in its RTL.
+    #[test]
+    fn the_method_rtl_sizes_every_intermediate_by_the_widths_table() {
+        for method in [Method::Nlerp, Method::Recurrence] {
+            for frac in [10, 14, 20] {
+                let cfg = DatapathConfig {
+                    method,
+                    ..DatapathConfig::from_frac(frac, None, None, 256).unwrap()
+                };
+                let dp = Datapath::new(cfg.clone()).unwrap();
+                let v = crate::back::verilog(&dp).unwrap();
+                let table = intermediates(&cfg);
+                assert!(table.len() >= 7);
+                for i in table.iter().filter(|i| !i.expr.contains("rsqrt")) {
+                    let decl = |n: &str| format!("wire signed [{}:0] {n} = ", i.size.width - 1);
+                    let found =
+                        v.contains(&decl(&i.key)) || v.contains(&decl(&format!("{}_x", i.key)));
+                    assert!(
+                        found,
+                        "{method} frac {frac}: no {}-bit wire {} ({})",
+                        i.size.width, i.key, i.expr
+                    );
+                }
+            }
+        }
+    }
+}
