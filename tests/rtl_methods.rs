@@ -294,6 +294,10 @@ fn method_mutants_fail_the_testbench_in_the_file_that_pins_them() {
         ("nlerp", Mutation::Rounding(RegId::Dl), "dl"),
         ("nlerp", Mutation::Narrower(RegId::Lerp), "n"),
         ("nlerp", Mutation::Rounding(RegId::Ny), "n"),
+        ("nlerp", Mutation::Narrower(RegId::NyY), "n"),
+        ("nlerp", Mutation::Rounding(RegId::NyXy2), "n"),
+        ("recurrence", Mutation::Rounding(RegId::RsY), "rs_y"),
+        ("recurrence", Mutation::Narrower(RegId::RsX), "rs_x"),
     ];
     std::thread::scope(|s| {
         for (name, m, file) in cases {

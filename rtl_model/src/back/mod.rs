@@ -86,9 +86,6 @@ pub enum RtlError {
 pub fn check_buildable(dp: &Datapath) -> Result<(), RtlError> {
     let cfg = dp.config();
     let quadratic = cfg.method == crate::config::Method::Quadratic;
-    if !quadratic && std::env::var_os("SPANSHADE_RTL_STANDIN").is_none() {
-        return Err(RtlError::Method(cfg.method));
-    }
     // h is the quadratic's alone (the other methods carry it unused)
     if quadratic && cfg.h == HMethod::Exact {
         return Err(RtlError::ExactH);

@@ -12,7 +12,6 @@
 mod nlerp;
 mod recurrence;
 pub(crate) mod rsqrt;
-mod standin;
 
 use super::net::{Net, Nets, Quantized};
 use crate::config::{Method, RegId, Sized};

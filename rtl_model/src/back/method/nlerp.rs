@@ -3,7 +3,7 @@
 //! the advance share: `m = q_m(|L|²)`, `ny = rsqrt(m)`, `N = q_N(L·ny)`, all combinational
 //! within the pixel's clock (one pixel per clock, as the model).
 
-use super::{dt_rom, either, standin, views, Arm, Emitter, IterArms, AXES};
+use super::{dt_rom, either, views, Arm, Emitter, IterArms, AXES};
 use crate::back::net::Nets;
 use crate::config::RegId;
 use crate::datapath::SetupStep;
@@ -62,29 +62,36 @@ pub(super) fn iteration(e: &impl Emitter, nets: &mut Nets) -> IterArms {
         .collect();
     let ls2 = nets.add("ls2", &sq[0], &sq[1], false, "");
     let me = nets.add("me", &ls2, &sq[2], false, "m exact");
-    let qm = e.quant(nets, "q_m", &me, RegId::Mag2);
-    let mv = nets.view(&qm.bits, f(RegId::Mag2));
-    // ny = rsqrt(m); m <= 0 (L = 0) has none: ny takes its largest value, counted
-    let pos = nets.bits(
-        "m_pos",
-        1,
-        &format!("~{}[{}] & (|{})", mv.name, mv.size.width - 1, mv.name),
-        "m > 0",
-    );
-    let y = standin::rsqrt(e, nets, "ny", &mv, RegId::Ny);
+    // ny = q_ny(rsqrt(|L|²)) by the per-pixel unit (rows ny_*, its Newton steps unrolled);
+    // x <= 0 (L = 0) has none: the unit counts ny_x, ny takes its largest word, counted
+    let u = e
+        .dp()
+        .pixel_rsqrt_unit()
+        .expect("nlerp has the per-pixel rsqrt unit");
+    let rows = u.rows();
+    let qx = e.quant(nets, "q_nyx", &me, rows.x);
+    let un = super::rsqrt::unit(e, nets, "ny", u, &qx.bits, None, u.spec().iters);
+    let qy = e.quant(nets, "q_ny", &un.out, RegId::Ny);
     let fy = f(RegId::Ny);
-    let max = super::word(fy, fy.max_raw());
+    let ok = un.ok.clone();
     let ny = nets.bits(
         "ny_q",
         fy.width(),
-        &format!("{pos} ? {} : {max}", y.bits),
+        &format!("{ok} ? {} : {}", qy.bits, super::word(fy, fy.max_raw())),
         "ny",
     );
     let nyv = nets.view(&ny, fy);
     let mut flags = vec![
-        (RegId::Mag2, qm.ovf),
-        (RegId::Ny, either(&pos, &y.ovf, "1'b1")),
+        (rows.x, format!("{} | ~{ok}", qx.ovf)),
+        (rows.y0, un.y0.ovf),
+        (rows.y, un.ys.ovf),
+        (RegId::Ny, either(&ok, &qy.ovf, "1'b1")),
     ];
+    for [y2, xy2, yn] in un.newton {
+        flags.push((rows.y2, y2.ovf));
+        flags.push((rows.xy2, xy2.ovf));
+        flags.push((rows.y, yn.ovf));
+    }
     for c in 0..3 {
         let a = AXES[c];
         let ne = nets.mul(&format!("nye_{a}"), &lv[c], &nyv, "N exact");

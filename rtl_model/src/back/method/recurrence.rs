@@ -4,7 +4,7 @@
 //! pixel the two-vector state `ra`, `rb` with `rb = q_Rn(2c·rb − ra)`.
 
 use super::{
-    add_sub, dot_r, dt_rom, either, signed, standin, views, word, Arm, Emitter, IterArms, AXES,
+    add_sub, dot_r, dt_rom, either, signed, views, word, Arm, Emitter, IterArms, AXES,
 };
 use crate::back::net::{Net, Nets};
 use crate::config::{RegId, Sized};
@@ -109,8 +109,9 @@ pub(super) fn setup_step(e: &impl Emitter, nets: &mut Nets, k: usize, step: Setu
                 arm.flag(RegId::VecV, qv.ovf);
             }
         }
-        SetupStep::RecIsin => {
-            // isin = rsqrt(sin2), 0 where sin2 <= 0 (a zero detect, no overflow counted)
+        SetupStep::RecIsin(j) => {
+            // isin = rsqrt(sin2) by the setup unit, 0 where sin2 <= 0 (a zero detect gates the
+            // unit's input: no overflow counted)
             let s2 = nets.view("s_sin2", f(RegId::Sin2));
             let pos = nets.bits(
                 "isin_pos",
@@ -118,13 +119,9 @@ pub(super) fn setup_step(e: &impl Emitter, nets: &mut Nets, k: usize, step: Setu
                 &format!("~{} & (|{})", neg(&s2), s2.name),
                 "sin2 > 0",
             );
-            let y = standin::rsqrt(e, nets, "isin", &s2, RegId::Isin);
-            let w = f(RegId::Isin).width();
-            arm.write(
-                "s_isin",
-                format!("{pos} ? {} : {}", y.bits, format_args!("{w}'d0")),
-            );
-            arm.flag(RegId::Isin, format!("{pos} & {}", y.ovf));
+            let u = e.dp().rsqrt_unit().expect("the recurrence has the setup rsqrt unit");
+            let seed_step = (k - j as usize) as u64 + 1;
+            arm = super::rsqrt::setup_clock(e, nets, u, &s2, Some(&pos), seed_step, j, RegId::Isin);
         }
         SetupStep::RecSinp => {
             let s2 = nets.view("s_sin2", f(RegId::Sin2));

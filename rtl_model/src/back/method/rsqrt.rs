@@ -13,27 +13,6 @@ use crate::fixed_point::Format;
 use crate::units::RsqrtUnit;
 use std::fmt::Write;
 
-/// The rows a unit writes (TEMPORARY until `RsqrtUnit::rows` lands: the setup rows).
-#[derive(Clone, Copy)]
-struct Rows {
-    x: crate::config::RegId,
-    y0: crate::config::RegId,
-    y2: crate::config::RegId,
-    xy2: crate::config::RegId,
-    y: crate::config::RegId,
-}
-
-fn rows_of(_u: &RsqrtUnit) -> Rows {
-    use crate::config::RegId;
-    Rows {
-        x: RegId::RsX,
-        y0: RegId::RsY0,
-        y2: RegId::RsY2,
-        xy2: RegId::RsXy2,
-        y: RegId::RsY,
-    }
-}
-
 /// The nets of one evaluation of the unit.
 pub(super) struct UnitNets {
     /// x > 0 (the domain); outside it the outputs below are meaningless and their flags 0.
@@ -74,7 +53,7 @@ pub(super) fn unit(
     y_in: Option<&str>,
     newtons: u32,
 ) -> UnitNets {
-    let rows = rows_of(u);
+    let rows = u.rows();
     let spec = u.spec();
     let (fx, fy0, fy) = (e.fmt(rows.x), e.fmt(rows.y0), e.fmt(rows.y));
     let w = fx.width();
@@ -257,7 +236,7 @@ pub(crate) fn setup_clock(
     j: u32,
     dst: crate::config::RegId,
 ) -> super::Arm {
-    let rows = rows_of(u);
+    let rows = u.rows();
     let iters = u.spec().iters;
     let sb = e.step_bits();
     let qx = e.quant(nets, "rsq_qx", x, rows.x);
