@@ -143,91 +143,24 @@ fn generated_method_sets_pass_at_other_formats_and_modes() {
     if !require_tools(&["iverilog"]) {
         return;
     }
-    let cases: [&[&str]; 5] = [
+    let cases = [
         // wide angles and short spans: r < 0 and θ > π/2 (len 2), near-antiparallel normals
-        &[
-            "--method",
-            "recurrence",
-            "--frac",
-            "10",
-            "--rounding",
-            "trunc",
-            "--overflow",
-            "wrap",
-            "--max-angle",
-            "178",
-            "--max-len",
-            "5",
-            "--spans",
-            "300",
-            "--seed",
-            "7",
-        ],
-        &[
-            "--method",
-            "recurrence",
-            "--frac",
-            "20",
-            "--rounding",
-            "even",
-            "--max-angle",
-            "60",
-            "--max-len",
-            "200",
-            "--spans",
-            "30",
-            "--seed",
-            "3",
-        ],
+        "--method recurrence --rsqrt 2,0 --frac 10 --rounding trunc --overflow wrap \
+         --max-angle 178 --max-len 5 --spans 300 --seed 7",
+        "--method recurrence --rsqrt 12,4 --frac 20 --rounding even --max-angle 60 \
+         --max-len 200 --spans 30 --seed 3",
         // an N too narrow for 1.0: overflows, saturated
-        &[
-            "--method",
-            "recurrence",
-            "--frac",
-            "12",
-            "--fmt",
-            "N=s13f12",
-            "--max-angle",
-            "120",
-            "--spans",
-            "80",
-            "--seed",
-            "5",
-        ],
-        &[
-            "--method",
-            "nlerp",
-            "--frac",
-            "8",
-            "--rounding",
-            "trunc",
-            "--overflow",
-            "wrap",
-            "--max-angle",
-            "179",
-            "--max-len",
-            "9",
-            "--spans",
-            "300",
-            "--seed",
-            "11",
-        ],
-        &[
-            "--method",
-            "nlerp",
-            "--frac",
-            "18",
-            "--rounding",
-            "even",
-            "--fmt",
-            "N=s19f18",
-            "--spans",
-            "80",
-            "--seed",
-            "2",
-        ],
+        "--method recurrence --rsqrt 4,1 --frac 12 --fmt N=s13f12 --max-angle 120 --spans 80 \
+         --seed 5",
+        "--method nlerp --rsqrt 3,0 --frac 8 --rounding trunc --overflow wrap --max-angle 179 \
+         --max-len 9 --spans 300 --seed 11",
+        "--method nlerp --rsqrt 8,3 --frac 18 --rounding even --fmt N=s19f18 --spans 80 \
+         --seed 2",
     ];
-    let sets: Vec<tempfile::TempDir> = cases.iter().map(|a| generate(a)).collect();
+    let sets: Vec<tempfile::TempDir> = cases
+        .iter()
+        .map(|a| generate(&a.split_whitespace().collect::<Vec<_>>()))
+        .collect();
     std::thread::scope(|s| {
         for t in &sets {
             s.spawn(move || assert_passes_in_full(&t.path().join("set")));
@@ -293,7 +226,7 @@ fn method_mutants_fail_the_testbench_in_the_file_that_pins_them() {
         ("recurrence", Mutation::ExtraLatency, "pix0"),
         ("nlerp", Mutation::Rounding(RegId::Dl), "dl"),
         ("nlerp", Mutation::Narrower(RegId::Lerp), "n"),
-        ("nlerp", Mutation::Rounding(RegId::Ny), "n"),
+        ("nlerp", Mutation::Rounding(RegId::NyY), "n"),
         ("nlerp", Mutation::Narrower(RegId::NyY), "n"),
         ("nlerp", Mutation::Rounding(RegId::NyXy2), "n"),
         ("recurrence", Mutation::Rounding(RegId::RsY), "rs_y"),

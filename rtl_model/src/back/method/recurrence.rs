@@ -3,9 +3,7 @@
 //! variable shift by the iteration index and the arctangent ROM), th, cos/sin, k and N1; per
 //! pixel the two-vector state `ra`, `rb` with `rb = q_Rn(2c·rb − ra)`.
 
-use super::{
-    add_sub, dot_r, dt_rom, either, signed, views, word, Arm, Emitter, IterArms, AXES,
-};
+use super::{add_sub, dot_r, dt_rom, either, signed, views, word, Arm, Emitter, IterArms, AXES};
 use crate::back::net::{Net, Nets};
 use crate::config::{RegId, Sized};
 use crate::datapath::{cordic_iters, SetupStep};
@@ -119,7 +117,10 @@ pub(super) fn setup_step(e: &impl Emitter, nets: &mut Nets, k: usize, step: Setu
                 &format!("~{} & (|{})", neg(&s2), s2.name),
                 "sin2 > 0",
             );
-            let u = e.dp().rsqrt_unit().expect("the recurrence has the setup rsqrt unit");
+            let u = e
+                .dp()
+                .rsqrt_unit()
+                .expect("the recurrence has the setup rsqrt unit");
             let seed_step = (k - j as usize) as u64 + 1;
             arm = super::rsqrt::setup_clock(e, nets, u, &s2, Some(&pos), seed_step, j, RegId::Isin);
         }
