@@ -208,7 +208,7 @@ fn method_rtl_lints_clean_but_for_the_readme_waivers() {
             std::fs::write(&p, &m.text).unwrap();
             files.push(p);
         }
-        let issues = toolchain::verilator_lint(&files[files.len() - 1], &waived).unwrap();
+        let issues = toolchain::verilator_lint(&files, rtl_model::back::TOP, &waived).unwrap();
         assert!(issues.is_empty(), "{name}: {issues:#?}");
     }
 }
@@ -246,4 +246,35 @@ fn method_mutants_fail_the_testbench_in_the_file_that_pins_them() {
             });
         }
     });
+}
+
+/// `spanshade rtl` writes a method's RTL: the recurrence's setup stage holds the CORDIC's
+/// arctangent ROM and the rsqrt unit's seed ROM, nlerp's iteration stage its per-pixel unit, and
+/// the design file keeps the method and its unit.
+#[test]
+fn spanshade_rtl_writes_the_methods_rtl() {
+    for (method, rsqrt, setup_has, iter_has) in [
+        ("recurrence", "4,1", ["atan_rom", "rsq_rom"], "rne_x"),
+        ("nlerp", "5,2", ["dle_x", "dt_rom"], "ny_rom"),
+    ] {
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("rtl");
+        cmd()
+            .args(["rtl", "--method", method, "--rsqrt", rsqrt, "--out"])
+            .arg(&out)
+            .assert()
+            .success();
+        let read = |f: &str| std::fs::read_to_string(out.join(f)).unwrap();
+        let setup = read("spanshade_setup.v");
+        for s in setup_has {
+            assert!(setup.contains(s), "{method}: no {s} in the setup stage");
+        }
+        assert!(read("spanshade_iter.v").contains(iter_has), "{method}: {iter_has}");
+        let design = read("design.toml");
+        assert!(
+            design.contains(&format!("method = \"{method}\""))
+                && design.contains(&format!("rsqrt = \"{rsqrt}\"")),
+            "{design}"
+        );
+    }
 }

@@ -35,6 +35,24 @@ pub(crate) trait Emitter {
     fn len_bits(&self) -> u32;
 }
 
+impl Emitter for super::verilog::Design<'_> {
+    fn dp(&self) -> &Datapath {
+        self.dp
+    }
+    fn fmt(&self, r: RegId) -> Format {
+        self.f(r)
+    }
+    fn quant(&self, nets: &mut Nets, name: &str, a: &Net, r: RegId) -> Quantized {
+        self.q(nets, name, a, r)
+    }
+    fn step_bits(&self) -> u32 {
+        super::verilog::Design::step_bits(self)
+    }
+    fn len_bits(&self) -> u32 {
+        super::verilog::Design::len_bits(self)
+    }
+}
+
 /// One setup step's (or one clock's) register writes `(register, value)` and the overflow flags
 /// of its quantizations `(register, 1-bit expression)`.
 #[derive(Default, Debug)]
