@@ -269,7 +269,10 @@ fn spanshade_rtl_writes_the_methods_rtl() {
         for s in setup_has {
             assert!(setup.contains(s), "{method}: no {s} in the setup stage");
         }
-        assert!(read("spanshade_iter.v").contains(iter_has), "{method}: {iter_has}");
+        assert!(
+            read("spanshade_iter.v").contains(iter_has),
+            "{method}: {iter_has}"
+        );
         let design = read("design.toml");
         assert!(
             design.contains(&format!("method = \"{method}\""))

@@ -159,7 +159,7 @@ fn a_register_matters_exactly_where_its_row_says_it_is_used() {
 
 /// The design points the RTL checks below emit: both iteration methods, two h polynomials.
 fn rtl_points() -> Vec<Datapath> {
-    [("cheb2", IterMethod::Fdiff), ("cheb3", IterMethod::Horner)]
+    let mut v: Vec<Datapath> = [("cheb2", IterMethod::Fdiff), ("cheb3", IterMethod::Horner)]
         .into_iter()
         .map(|(h, iter)| {
             Datapath::new(DatapathConfig {
@@ -169,7 +169,18 @@ fn rtl_points() -> Vec<Datapath> {
             })
             .unwrap()
         })
-        .collect()
+        .collect();
+    // nlerp's and the recurrence's banks too
+    for m in ["nlerp", "recurrence"] {
+        let method: rtl_model::config::Method = m.parse().unwrap();
+        let cfg = DatapathConfig {
+            method,
+            rsqrt: method.default_rsqrt(),
+            ..DatapathConfig::default()
+        };
+        v.push(Datapath::new(cfg).unwrap());
+    }
+    v
 }
 
 /// Every register the datapath stores has a place in the RTL, where its row says: a register

@@ -134,7 +134,7 @@ pub fn check_buildable(dp: &Datapath) -> Result<(), RtlError> {
     if quadratic && cfg.h == HMethod::Exact {
         return Err(RtlError::ExactH);
     }
-    if quadratic && cfg.h.rsqrt().is_some() && std::env::var_os("SPANSHADE_RTL_STANDIN").is_none() {
+    if quadratic && cfg.h.rsqrt().is_some() {
         return Err(RtlError::RsqrtH(cfg.h.to_string()));
     }
     if cfg.max_len > RTL_MAX_LEN {

@@ -9,7 +9,9 @@ pub const LINT_WAIVERS: [(&str, &str); 1] = [(
     "UNUSEDSIGNAL",
     "a rounding drops the low bits of an exact intermediate (trunc uses none of them, nearest \
      only the first), and a Horner product's top bits can be unused where a format bounds them; \
-     the unused bits are the rounding's definition, not a mistake",
+     the unused bits are the rounding's definition, not a mistake; and the recurrence keeps \
+     sinp, th and the rsqrt unit's y0 in the setup bank only so that the golden files can \
+     compare them (the next step reads the fresh value, not the register)",
 )];
 
 pub fn readme(dp: &Datapath, design_sha256: &str) -> String {

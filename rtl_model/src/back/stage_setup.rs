@@ -67,32 +67,6 @@ impl Design<'_> {
                     writeln!(arm, "                s_dt <= dt_rom[{}:0];", dtw - 1).unwrap();
                     fl.push((RegId::Dt, format!("dt_rom[{dtw}]")));
                 }
-                SetupStep::H(j) if self.dp.rsqrt_unit().is_some() => {
-                    // EXPERIMENT (mrtl): rsqrt h by back/method/rsqrt.rs
-                    let u = self.dp.rsqrt_unit().unwrap();
-                    let r = nets.view("s_r", self.f(RegId::R));
-                    let two = nets.constant("two", 2, 0);
-                    let r2 = Net {
-                        name: r.name.clone(),
-                        size: r.size.scale_pow2(1),
-                    };
-                    let x = nets.add("rsq_xin", &two, &r2, false, "2 + 2r");
-                    let seed_step = (k - *j) as u64 + 1;
-                    let m = super::method::rsqrt::setup_clock(
-                        self,
-                        &mut nets,
-                        u,
-                        &x,
-                        None,
-                        seed_step,
-                        *j as u32,
-                        RegId::H,
-                    );
-                    for (reg, value) in m.writes {
-                        writeln!(arm, "                {reg} <= {value};").unwrap();
-                    }
-                    fl = m.flags;
-                }
                 SetupStep::H(j) => {
                     let j = *j;
                     let r = nets.view("s_r", self.f(RegId::R));
