@@ -339,3 +339,47 @@ fn the_methods_rsqrt_units_are_traced() {
         assert!(gtkw.contains(group), "{method}: savefile group {group}");
     }
 }
+
+/// A golden set records its rsqrt units' seed ROMs in `[rom]` (RTL can be written from the set
+/// alone), and `golden --check` compares them with the model's.
+#[test]
+fn golden_sets_record_the_methods_seed_roms_and_check_them() {
+    let dir = tempfile::tempdir().unwrap();
+    for (method, table, other, words, first) in [
+        ("nlerp", "ny_seed", "rsqrt_seed", 24, 8),
+        ("recurrence", "rsqrt_seed", "ny_seed", 24, 8),
+    ] {
+        let out = dir.path().join(method);
+        let o = out.to_str().unwrap();
+        let w = spanshade(&[
+            "golden", "--out", o, "--method", method, "--rsqrt", "5,1", "--spans", "3",
+        ]);
+        assert!(w.status.success(), "{}", stderr(&w));
+        let path = out.join("manifest.toml");
+        let mut m: toml::Table = toml::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        let rom = m["rom"].as_table().unwrap().clone();
+        let seed = rom[table].as_table().unwrap();
+        assert_eq!(seed["unit"].as_str(), Some("5,1"), "{method}");
+        assert_eq!(seed["first_index"].as_integer(), Some(first));
+        assert_eq!(
+            seed["words"].as_array().unwrap().len(),
+            words,
+            "3·2^(S-2) words"
+        );
+        assert!(!rom.contains_key(other), "{method} has no {other}");
+        assert!(spanshade(&["golden", "--check", o]).status.success());
+        // one seed word changed: the check names [rom]
+        let mut bad = rom.clone();
+        let s = bad[table].as_table_mut().unwrap();
+        s["words"].as_array_mut().unwrap()[3] = toml::Value::String("0000".into());
+        m.insert("rom".into(), toml::Value::Table(bad));
+        std::fs::write(&path, toml::to_string(&m).unwrap()).unwrap();
+        let c = spanshade(&["golden", "--check", o]);
+        assert_eq!(c.status.code(), Some(1), "{method}: {}", stderr(&c));
+        let all = format!("{}{}", stdout(&c), stderr(&c));
+        assert!(all.contains("[rom]"), "{all}");
+    }
+    // a quadratic set without an rsqrt unit has neither table (its manifest is as before)
+    let q = std::fs::read_to_string("tests/golden/default/manifest.toml").unwrap();
+    assert!(!q.contains("rsqrt_seed") && !q.contains("ny_seed"));
+}

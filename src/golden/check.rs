@@ -206,6 +206,11 @@ pub fn check(dir: &Path) -> anyhow::Result<CheckReport> {
     let nl = find(|s| matches!(s, Signal::Input { end: 0, .. }));
     let np = find(|s| matches!(s, Signal::Input { end: 1, .. }));
     let len = find(|s| *s == Signal::Len);
+    if m.rom != super::rom::rom(&dp) {
+        report.manifest_mismatches.push(
+            "[rom] (coefficient words, dt rule or rsqrt seed ROMs) is not the model's".into(),
+        );
+    }
     if m.setup_latency != dp.setup_latency() {
         report.manifest_mismatches.push(format!(
             "setup_latency = {}, the model's is {}",
