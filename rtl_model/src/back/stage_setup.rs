@@ -137,7 +137,14 @@ impl Design<'_> {
                         fl.push((RegId::D, qd.ovf));
                     }
                 }
-                other => unreachable!("check_buildable refuses non-quadratic steps ({other:?})"),
+                other => {
+                    // nlerp's and the recurrence's steps: back/method/
+                    let m = super::method::setup_step(self, &mut nets, k, *other);
+                    for (reg, value) in m.writes {
+                        writeln!(arm, "                {reg} <= {value};").unwrap();
+                    }
+                    fl = m.flags;
+                }
             }
             let fname = format!("f_step{}", k + 1);
             writeln!(
