@@ -4,7 +4,7 @@ use crate::cost::{CostArgs, Coster};
 use crate::design::DesignArgs;
 use crate::optimize::report::{RegisterRow, Summary};
 use crate::optimize::validate::validation_workload;
-use crate::optimize::{optimize, Outcome, Request, H_CANDIDATES};
+use crate::optimize::{optimize, Outcome, Request};
 use crate::output::file::{check_writable, write_file};
 use crate::output::stdout::{note_raw, print};
 use crate::output::{human_f64, render, OutputFormat};
@@ -116,22 +116,15 @@ fn plan(a: &OptimizeArgs) -> anyhow::Result<(Request, WorkloadArgs, WorkloadArgs
     if let Some(p) = &a.output {
         check_writable(p, "--output")?;
     }
-    // A synthesized cost needs hardware: `exact` h has none, so it is no candidate then (and
-    // a base that fixes it is refused by name).
+    // A synthesized cost needs hardware: a base that fixes `exact` h is refused by name.
+    // Without a fixed h the optimizer chooses among its default candidates for the workload's
+    // angle (the quadratic's; nlerp and recurrence have no h).
     let coster = Coster::new(&a.cost);
+    coster.check(&base)?;
     let h_candidates = if h_fixed {
-        coster.check(&base)?;
         vec![base.h.clone()]
     } else {
-        H_CANDIDATES
-            .iter()
-            .filter(|h| {
-                let mut b = base.clone();
-                b.h = (*h).clone();
-                coster.check(&b).is_ok()
-            })
-            .cloned()
-            .collect()
+        Vec::new()
     };
     let req = Request {
         h_candidates,
@@ -245,9 +238,13 @@ fn table_rows(rows: &[RegisterRow]) -> Vec<TableRow<'_>> {
 fn summary_text(s: &Summary) -> String {
     let h = human_f64;
     let mut t = String::new();
+    let choices = match (&s.h, &s.iter) {
+        (Some(h), Some(i)) => format!("{}, h {h}, {i}", s.method),
+        _ => s.method.clone(),
+    };
     t += &format!(
-        "\ntarget: {} (h {}, {}, {}, {}; cost model {})\n",
-        s.target, s.h, s.iter, s.rounding, s.overflow, s.cost_model
+        "\ntarget: {} ({choices}, {}, {}; cost model {})\n",
+        s.target, s.rounding, s.overflow, s.cost_model
     );
     t += &format!(
         "cost: {} bits, {}% below the cheapest uniform design (--frac {}: {} bits); search started at --frac {} ({} bits with integer bits from ranges)\n",

@@ -2,9 +2,10 @@
 //! through [`measure`] and [`measure_floor`], so a change of the sweep's evaluation engine is a
 //! change here only.
 
+use crate::reference::FloatMethod;
 use crate::sweep::evaluate::Prepared;
 use crate::sweep::evaluate::{evaluate, evaluate_float, Stats};
-use rtl_model::config::{DatapathConfig, HMethod, IterMethod};
+use rtl_model::config::DatapathConfig;
 use rtl_model::Datapath;
 
 /// The design point's error statistics (and overflow counts) over the workload.
@@ -13,7 +14,9 @@ pub fn measure(cfg: &DatapathConfig, w: &Prepared) -> anyhow::Result<Stats> {
     Ok(evaluate(&dp, w))
 }
 
-/// The float algorithm's statistics (same h and iteration, nothing quantized): the error floor.
-pub fn measure_floor(h: &HMethod, iter: IterMethod, w: &Prepared) -> Stats {
-    evaluate_float(h, iter, w)
+/// The float algorithm of the design point's method (the quadratic's with its h and
+/// iteration; nlerp's; the recurrence's), nothing quantized: the error floor, the same one
+/// `sweep` reports for that design point.
+pub fn measure_floor(cfg: &DatapathConfig, w: &Prepared) -> Stats {
+    evaluate_float(&FloatMethod::of(cfg), w)
 }

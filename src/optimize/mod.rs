@@ -2,9 +2,11 @@
 //!
 //! 1. **Uniform scan** ([`uniform`]): every `--frac F` design of the base's methods, measured;
 //!    the cheapest that meets the target is the reference the savings are counted against, and
-//!    the narrowest on the error floor is where the search starts. Without a fixed h method the
-//!    scan runs for each of [`H_CANDIDATES`] and the one whose uniform answer is cheapest is
-//!    optimized.
+//!    the narrowest on the error floor is where the search starts. The floor is the float
+//!    algorithm of the base's method (`crate::reference::FloatMethod`, what `sweep` reports).
+//!    For the quadratic without a fixed h method the scan runs for each of
+//!    [`default_h_candidates`] and the one whose uniform answer is cheapest is optimized;
+//!    `nlerp` and `recurrence` have no h.
 //! 2. **Space** ([`space`]): the free registers' fraction bits; integer bits from the range
 //!    analysis, never from the workload.
 //! 3. **Descent** ([`search`]): greedy one-bit removals in parallel, one level of look-ahead.
@@ -40,8 +42,34 @@ use search::{descend, Evaluator};
 use space::{fracs_of, sized_registers, Fracs, Space};
 use std::sync::Arc;
 
-/// The h methods tried when the base design does not fix one.
-pub const H_CANDIDATES: [HMethod; 3] = [HMethod::Exact, HMethod::Cheb2, HMethod::Cheb3];
+/// The h methods tried for the quadratic when the base design does not fix one: the buildable
+/// ones — the paper's cheb2 and cheb3, and minimax fits of degree 2 and 3 made for the
+/// workload's largest angle (`minimaxN@DEG`, DEG rounded up; their coefficient words are
+/// searched per design point, see `rtl_model::fit`). Not `exact`: an ideal 1/sqrt with no
+/// hardware has no h cost, so it would win every comparison with a unit that could be built;
+/// it is optimized when asked for (`--h exact`). Not `rsqrt:S,I`: at the README's comparison it
+/// costs 6 % or more above a fitted h for the same error (ask for it with `--h rsqrt:S,I`).
+pub fn default_h_candidates(max_angle_deg: f64) -> Vec<HMethod> {
+    let deg = max_angle_deg.ceil().clamp(1.0, 179.0);
+    let mut v = vec![HMethod::Cheb2, HMethod::Cheb3];
+    for n in [2, 3] {
+        let name = format!("minimax{n}@{deg}");
+        v.push(
+            name.parse()
+                .expect("a degree 2..=3 fit for an angle in 1..=179"),
+        );
+    }
+    v
+}
+
+/// The float algorithm a design point's error floor comes from, for messages.
+pub fn algorithm(cfg: &DatapathConfig) -> String {
+    if cfg.method.is_quadratic() {
+        format!("quadratic, h {}", cfg.h)
+    } else {
+        format!("method {}", cfg.method)
+    }
+}
 
 /// What to optimize.
 #[derive(Clone, Debug)]
@@ -49,7 +77,9 @@ pub struct Request {
     /// Methods, modes and max_len; the formats of pinned (and, with `keep_base`, of all
     /// non-free) registers.
     pub base: DatapathConfig,
-    /// The h methods to consider (the base's alone when it fixes one).
+    /// The quadratic's h methods to consider (the base's alone when it fixes one; empty:
+    /// [`default_h_candidates`] for the search workload's angle, those the cost model can
+    /// cost). Ignored by `nlerp` and `recurrence`, which have no h.
     pub h_candidates: Vec<HMethod>,
     pub guard_w: Option<u32>,
     pub guard_d: Option<u32>,
@@ -109,8 +139,21 @@ impl Setup {
 pub fn setup(req: &Request, search_w: &Prepared) -> anyhow::Result<Setup> {
     let t = req.target;
     let coster = Arc::new(Coster::of(req.cost, &req.synth));
-    let scans: Vec<(DatapathConfig, uniform::UniformScan)> = req
-        .h_candidates
+    let hs: Vec<HMethod> = if !req.base.method.is_quadratic() {
+        vec![req.base.h.clone()]
+    } else if req.h_candidates.is_empty() {
+        default_h_candidates(search_w.max_angle_deg)
+            .into_iter()
+            .filter(|h| {
+                let mut b = req.base.clone();
+                b.h = h.clone();
+                coster.check(&b).is_ok()
+            })
+            .collect()
+    } else {
+        req.h_candidates.clone()
+    };
+    let scans: Vec<(DatapathConfig, uniform::UniformScan)> = hs
         .iter()
         .map(|h| {
             let mut b = req.base.clone();
@@ -127,24 +170,24 @@ pub fn setup(req: &Request, search_w: &Prepared) -> anyhow::Result<Setup> {
         let (b, s) = scans
             .iter()
             .min_by(|a, b| metric(t, &a.1.floor).total_cmp(&metric(t, &b.1.floor)))
-            .expect("at least one h method");
+            .ok_or_else(|| anyhow::anyhow!("no h method to optimize"))?;
         let floor = metric(t, &s.floor);
         if floor > limit(t) {
             bail!(
-                "the target ({}) is below the error floor: the float algorithm itself (h {}, \
+                "the target ({}) is below the error floor: the float algorithm itself ({}, \
                  nothing quantized) errs {} {} on this workload, so no word widths can meet it",
                 t.describe(),
-                b.h,
+                algorithm(b),
                 human_f64(floor),
                 unit(t)
             );
         }
         bail!(
             "no uniform design up to --frac {} meets the target ({}) without overflow; the \
-             error floor (float algorithm, h {}) is {} {}",
+             error floor (float algorithm, {}) is {} {}",
             uniform::MAX_UNIFORM_FRAC,
             t.describe(),
-            b.h,
+            algorithm(b),
             human_f64(floor),
             unit(t)
         );
@@ -172,7 +215,7 @@ pub fn setup(req: &Request, search_w: &Prepared) -> anyhow::Result<Setup> {
         }
     }
     let env = FloatEnvelope::new(&base.h, search_w.max_angle_deg);
-    let sized = sized_registers(&start_cfg, &env, search_w.max_angle_deg, &coster)?;
+    let sized = sized_registers(&start_cfg, &coster)?;
     let free: Vec<RegId> = match &req.free {
         None => sized
             .iter()
@@ -183,10 +226,9 @@ pub fn setup(req: &Request, search_w: &Prepared) -> anyhow::Result<Setup> {
             for r in list {
                 if !sized.contains(r) {
                     bail!(
-                        "--free {r}: this design point ({} h, {}) does not compute or pay for \
-                         {r}; it sizes {}",
-                        base.h,
-                        base.iter,
+                        "--free {r}: this design point ({}) does not compute or pay for {r}; \
+                         it sizes {}",
+                        point_name(base),
                         names(&sized)
                     );
                 }
@@ -288,7 +330,7 @@ pub fn optimize(
     let best = &checked.search;
 
     // Per register: restore it alone to its uniform format.
-    let sized_now = sized_registers(&best.cfg, &space.env, space.max_angle_deg, &space.coster)?;
+    let sized_now = sized_registers(&best.cfg, &space.coster)?;
     let floor_m = metric(t, &scan.floor);
     let err = metric(t, &best.stats);
     let registers: Vec<RegisterRow> = sized_now
@@ -328,10 +370,12 @@ pub fn optimize(
             .collect::<Vec<_>>()
             .join(" ")
     };
+    let quadratic = best.cfg.method.is_quadratic();
     let summary = Summary {
         target: t.describe(),
-        h: best.cfg.h.to_string(),
-        iter: best.cfg.iter.to_string(),
+        method: best.cfg.method.to_string(),
+        h: quadratic.then(|| best.cfg.h.to_string()),
+        iter: quadratic.then(|| best.cfg.iter.to_string()),
         rounding: best.cfg.rounding.to_string(),
         overflow: best.cfg.overflow.to_string(),
         cost_model: req.cost.name().to_string(),
@@ -359,6 +403,15 @@ pub fn optimize(
         summary,
         registers,
     })
+}
+
+/// The design point's choices that decide its registers, for messages.
+fn point_name(cfg: &DatapathConfig) -> String {
+    if cfg.method.is_quadratic() {
+        format!("quadratic, {} h, {}", cfg.h, cfg.iter)
+    } else {
+        format!("method {}", cfg.method)
+    }
 }
 
 fn names(regs: &[RegId]) -> String {

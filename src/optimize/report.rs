@@ -24,8 +24,11 @@ pub struct RegisterRow {
 #[derive(Clone, Debug, Serialize, PartialEq)]
 pub struct Summary {
     pub target: String,
-    pub h: String,
-    pub iter: String,
+    /// quadratic, nlerp or recurrence.
+    pub method: String,
+    /// The quadratic's h and iteration (empty for the methods that have none).
+    pub h: Option<String>,
+    pub iter: Option<String>,
     pub rounding: String,
     pub overflow: String,
     pub cost_model: String,

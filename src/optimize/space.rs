@@ -9,9 +9,17 @@
 //! and is unsigned where that range is never negative. The ranges include each register's
 //! worst-case error, which depends on the fraction bits, so they are recomputed for every
 //! point. The optimizer never moves integer bits on its own.
+//!
+//! **Registers the range analysis does not follow** — the rsqrt unit's (`rs_*`) and every
+//! register of `nlerp` and `recurrence` but `in`, `r` and `dt` (the analysis follows the
+//! quadratic's operations; its N range, say, is the quadratic's) — keep the integer bits (and
+//! signedness) the register table's `--frac` rule gives them in the start design: the rule's
+//! author sized them to hold the register's range. Only their fraction bits move; an overflow
+//! on either workload voids a point as everywhere, so a too-narrow integer part cannot pass
+//! unseen.
 
 use super::cost::Coster;
-use crate::sweep::bound::{value_ranges, FloatEnvelope, Range};
+use crate::sweep::bound::{value_ranges, FloatEnvelope, Range, Ranges};
 use rtl_model::config::{DatapathConfig, RegId, NREG, REGISTERS};
 use rtl_model::fixed_point::Format;
 use std::sync::Arc;
@@ -66,8 +74,12 @@ impl Space {
         }
         let ranges = value_ranges(&cfg, &self.env, self.max_angle_deg, cfg.max_len);
         for &r in &self.free {
-            cfg.formats
-                .set(r, narrowest(ranges.get(r)?, fracs[r.index()])?);
+            let fr = fracs[r.index()];
+            let f = match analysed_range(&cfg, &ranges, r) {
+                Some(range) => narrowest(range, fr)?,
+                None => with_table_int_bits(self.base.formats.get(r), fr)?,
+            };
+            cfg.formats.set(r, f);
         }
         cfg.validate().ok()?;
         Some(cfg)
@@ -78,16 +90,27 @@ impl Space {
     }
 }
 
-/// The registers a design point uses (the register table's `uses`), that the range analysis
-/// covers and whose width changes the cost: under `fdiff` not t and A, under `horner` not W
-/// and D, under `exact` not coef.
-pub fn sized_registers(
-    cfg: &DatapathConfig,
-    env: &FloatEnvelope,
-    max_angle_deg: f64,
-    coster: &Coster,
-) -> anyhow::Result<Vec<RegId>> {
-    let ranges = value_ranges(cfg, env, max_angle_deg, cfg.max_len);
+/// The range of `r` from the analysis where it follows what the design point computes in
+/// `r` (see the module docs); `None` where the table's integer bits are kept instead.
+pub fn analysed_range(cfg: &DatapathConfig, ranges: &Ranges, r: RegId) -> Option<Range> {
+    let shared = matches!(r, RegId::In | RegId::R | RegId::Dt);
+    (cfg.method.is_quadratic() || shared)
+        .then(|| ranges.get(r))
+        .flatten()
+}
+
+/// `start`'s integer bits and signedness with `frac` fraction bits.
+pub fn with_table_int_bits(start: Format, frac: i32) -> Option<Format> {
+    let w = u32::try_from(start.int_bits() + frac)
+        .ok()
+        .filter(|w| (1..=64).contains(w))?;
+    Format::new(start.is_signed(), w, frac).ok()
+}
+
+/// The registers a design point uses (the register table's `uses`) whose width changes the
+/// cost: under `fdiff` not t and A, under `horner` not W and D, under `exact` not coef; under
+/// `nlerp` and `recurrence` their own registers (and `in`, `dt`, `N`).
+pub fn sized_registers(cfg: &DatapathConfig, coster: &Coster) -> anyhow::Result<Vec<RegId>> {
     let base = coster.cost(cfg)?;
     let mut out = Vec::new();
     for r in REGISTERS
@@ -95,9 +118,6 @@ pub fn sized_registers(
         .filter(|reg| reg.uses.by(cfg))
         .map(|reg| reg.id)
     {
-        if ranges.get(r).is_none() {
-            continue;
-        }
         let f = cfg.formats.get(r);
         let w = if f.width() < 64 {
             f.width() + 1

@@ -56,7 +56,7 @@ pub fn scan(
     coster: &Coster,
     w: &Prepared,
 ) -> anyhow::Result<UniformScan> {
-    let floor = measure_floor(&base.h, base.iter, w);
+    let floor = measure_floor(base, w);
     let cfgs: Vec<(u32, DatapathConfig)> = (1..=MAX_UNIFORM_FRAC)
         .filter_map(|f| {
             let mut c = base.clone();

@@ -8,7 +8,7 @@ use crate::metrics::PixelError;
 use crate::reference::{slerp, FloatMethod, V3};
 use crate::workload::{t_of, SpanF64, Workload};
 use rayon::prelude::*;
-use rtl_model::config::{HMethod, IterMethod, RegId};
+use rtl_model::config::RegId;
 use rtl_model::Datapath;
 
 /// [`GROUP`] consecutive spans (fewer at the workload's end) and the reference of each of
@@ -142,10 +142,10 @@ pub fn evaluate(dp: &Datapath, w: &Prepared) -> Stats {
     over_workload(&Evaluator::Point(Box::new(dp.clone())), w)
 }
 
-/// The float algorithm's statistics (same h and iteration, nothing quantized): the error floor.
-pub fn evaluate_float(h: &HMethod, iter: IterMethod, w: &Prepared) -> Stats {
-    let m = FloatMethod::Quadratic { h: h.clone(), iter };
-    over_workload(&Evaluator::Float(m), w)
+/// The float algorithm's statistics (nothing quantized; for the quadratic the same h and
+/// iteration): the error floor.
+pub fn evaluate_float(m: &FloatMethod, w: &Prepared) -> Stats {
+    over_workload(&Evaluator::Float(m.clone()), w)
 }
 
 fn over_workload(e: &Evaluator, w: &Prepared) -> Stats {
