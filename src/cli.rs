@@ -31,6 +31,8 @@ pub enum Command {
     Merge(commands::merge::MergeArgs),
     /// The cheapest per-register word widths that meet an error target (greedy, validated).
     Optimize(commands::optimize::OptimizeArgs),
+    /// Which method (quadratic, nlerp, recurrence) is cheapest at given 8-bit levels, and by how much.
+    Compare(commands::compare::CompareArgs),
     /// Write a VCD trace of the cycle driver (and a GTKWave savefile beside it).
     Trace(commands::trace::TraceArgs),
     /// Golden vectors for RTL testbenches and bit-accuracy regression: write, --check, --update.
@@ -73,6 +75,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Sweep(a) => commands::sweep::run(*a),
         Command::Merge(a) => commands::merge::run(a),
         Command::Optimize(a) => commands::optimize::run(a),
+        Command::Compare(a) => commands::compare::run(a),
         Command::Trace(a) => commands::trace::run(a),
         Command::Golden(a) => commands::golden::run(a),
         Command::Completions(a) => commands::completions::run(a, Cli::command()),

@@ -6,6 +6,7 @@
 pub mod area;
 pub mod cli;
 pub mod commands;
+pub mod compare;
 pub mod cost;
 pub mod design;
 pub mod error;

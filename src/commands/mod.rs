@@ -1,5 +1,6 @@
 //! One module per subcommand: its flags, their validation, and its run.
 
+pub mod compare;
 pub mod completions;
 pub mod config;
 pub mod fit_h;

@@ -3,7 +3,9 @@
 use crate::cost::{CostArgs, Coster};
 use crate::design::DesignArgs;
 use crate::optimize::report::{RegisterRow, Summary};
-use crate::optimize::validate::validation_workload;
+use crate::optimize::validate::{
+    validation_workload, DEFAULT_VALIDATE_SEED, VALIDATE_SPANS_FACTOR,
+};
 use crate::optimize::{optimize, Outcome, Request};
 use crate::output::file::{check_writable, write_file};
 use crate::output::stdout::{note_raw, print};
@@ -16,12 +18,6 @@ use crate::workload::args::WorkloadArgs;
 use anyhow::{anyhow, bail};
 use rtl_model::config::RegId;
 use std::path::PathBuf;
-
-/// The validation workload's seed unless `--validate-seed` is given (the next one up if the
-/// search uses it).
-pub const DEFAULT_VALIDATE_SEED: u64 = 20261214;
-/// The validation workload has this many times the search's spans unless `--validate-spans`.
-pub const VALIDATE_SPANS_FACTOR: usize = 4;
 
 #[derive(clap::Args, Debug)]
 pub struct OptimizeArgs {

@@ -80,6 +80,10 @@ pub struct SweepArgs {
     /// Draw max error against cost to FILE.svg or FILE.png.
     #[arg(long, value_name = "FILE")]
     pub plot: Option<PathBuf>,
+    /// With --plot: grey reference lines at these 8-bit levels, a comma list (e.g. 1,0.5,0.25),
+    /// each above 0 and at most 255.
+    #[arg(long, value_name = "LIST", requires = "plot", value_delimiter = ',', value_parser = plot_level)]
+    pub plot_levels: Vec<f64>,
     #[command(flatten)]
     pub pool: PoolArgs,
     /// No progress bar.
@@ -405,7 +409,7 @@ fn execute(a: &SweepArgs, plan: &SweepPlan) -> anyhow::Result<()> {
         note_raw(&ans);
     }
     if let Some(p) = &a.plot {
-        plot::plot(p, &rows, plan.target)?;
+        plot::plot(p, &rows, plan.target, &a.plot_levels)?;
     }
     Ok(())
 }
@@ -468,4 +472,14 @@ fn shard_bytes(
 ) -> anyhow::Result<Vec<u8>> {
     let body = render_rows(format, rows, "")?;
     shard::wrap(h, &h.definition.format, &body)
+}
+
+/// One `--plot-levels` value: a level in (0, 255].
+fn plot_level(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(x) if x > 0.0 && x <= 255.0 => Ok(x),
+        _ => Err(format!(
+            "`{s}` is not an 8-bit level above 0 and at most 255"
+        )),
+    }
 }

@@ -13,6 +13,27 @@ use anyhow::bail;
 use rayon::prelude::*;
 use rtl_model::config::RegId;
 
+/// The validation workload's seed unless `--validate-seed` is given (the next one up if the
+/// search uses it).
+pub const DEFAULT_VALIDATE_SEED: u64 = 20261214;
+/// The validation workload has this many times the search's spans unless `--validate-spans`.
+pub const VALIDATE_SPANS_FACTOR: usize = 4;
+
+/// The default validation workload's flags for a search workload: [`DEFAULT_VALIDATE_SEED`]
+/// (never the search's own seed) and [`VALIDATE_SPANS_FACTOR`] times its spans (at most 10M).
+pub fn default_validation_args(search: &WorkloadArgs) -> WorkloadArgs {
+    let seed = if search.seed == DEFAULT_VALIDATE_SEED {
+        DEFAULT_VALIDATE_SEED + 1
+    } else {
+        DEFAULT_VALIDATE_SEED
+    };
+    WorkloadArgs {
+        seed,
+        spans: (search.spans * VALIDATE_SPANS_FACTOR).min(10_000_000),
+        ..search.clone()
+    }
+}
+
 /// The validation workload's flags. A mesh has no seed to vary: its spans are validated
 /// against random spans up to the mesh's own largest angle and the unit's length instead.
 pub fn validation_workload(

@@ -1,10 +1,11 @@
 //! `--plot FILE.svg|.png`: two panels against cost, max |N - slerp| above and the max angle error
-//! below, both on log axes. Points are coloured by method (h, and the iteration when several are
-//! swept); the Pareto front is drawn large and joined; the cheapest point that meets the target
+//! below, both on log axes. Points are coloured by method (the quadratic's h, and the iteration
+//! when several are swept; nlerp and recurrence by name); the Pareto front is drawn large and joined; the cheapest point that meets the target
 //! is ringed and named; each method's error floor (the float algorithm, nothing quantized) is a
 //! dashed line in its colour, labelled at the right; the target is a solid red line labelled at
 //! the left, in the panel of its kind (`--target-lsb8` above, `--target-ang-deg` below), so that
-//! it stays distinguishable from a floor it coincides with.
+//! it stays distinguishable from a floor it coincides with. `--plot-levels` adds grey lines at
+//! more 8-bit levels in the upper panel (the methods comparison's 1, 0.5 and 0.25).
 
 use super::pareto::cheapest;
 use super::row::{SweepRow, Target};
@@ -17,7 +18,7 @@ use std::path::Path;
 /// every machine without system fonts.
 static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
 
-fn register_font() {
+pub fn register_font() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
         let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, FONT);
@@ -40,8 +41,13 @@ pub fn plot_kind(path: &Path) -> anyhow::Result<&'static str> {
     }
 }
 
-pub fn plot(path: &Path, rows: &[SweepRow], target: Option<Target>) -> anyhow::Result<()> {
-    let bytes = render_plot(path, rows, target)?;
+pub fn plot(
+    path: &Path,
+    rows: &[SweepRow],
+    target: Option<Target>,
+    levels: &[f64],
+) -> anyhow::Result<()> {
+    let bytes = render_plot(path, rows, target, levels)?;
     crate::output::file::write_file(path, "--plot", &bytes)?;
     Ok(())
 }
@@ -52,6 +58,7 @@ pub fn render_plot(
     path: &Path,
     rows: &[SweepRow],
     target: Option<Target>,
+    levels: &[f64],
 ) -> anyhow::Result<Vec<u8>> {
     register_font();
     let draw = |e: &dyn std::fmt::Display| anyhow!("--plot {}: {e}", path.display());
@@ -61,7 +68,7 @@ pub fn render_plot(
             let mut svg = String::new();
             {
                 let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
-                chart(&root, rows, target).map_err(|e| draw(&e))?;
+                chart(&root, rows, target, levels).map_err(|e| draw(&e))?;
                 root.present().map_err(|e| draw(&e))?;
             }
             Ok::<_, anyhow::Error>(svg.into_bytes())
@@ -70,7 +77,7 @@ pub fn render_plot(
             let mut rgb = vec![0u8; w as usize * h as usize * 3];
             {
                 let root = BitMapBackend::with_buffer(&mut rgb, SIZE).into_drawing_area();
-                chart(&root, rows, target).map_err(|e| draw(&e))?;
+                chart(&root, rows, target, levels).map_err(|e| draw(&e))?;
                 root.present().map_err(|e| draw(&e))?;
             }
             let mut png = Vec::new();
@@ -87,15 +94,18 @@ pub fn render_plot(
 const SIZE: (u32, u32) = (960, 860);
 
 /// Okabe-Ito colours (distinguishable with the common colour-vision deficiencies), one per
-/// method in order of first appearance.
-const METHOD_COLOURS: [RGBColor; 6] = [
+/// method in order of first appearance; then black and a dark grey-blue for a 7th and 8th.
+const METHOD_COLOURS: [RGBColor; 8] = [
     RGBColor(0, 114, 178),
     RGBColor(230, 159, 0),
     RGBColor(0, 158, 115),
     RGBColor(204, 121, 167),
     RGBColor(86, 180, 233),
     RGBColor(213, 94, 0),
+    RGBColor(0, 0, 0),
+    RGBColor(90, 90, 140),
 ];
+const LEVEL_COLOUR: RGBColor = RGBColor(110, 110, 110);
 const TARGET_COLOUR: RGBColor = RGBColor(200, 0, 0);
 
 /// One panel's quantity: its title, axis name, and per row (measured, floor).
@@ -105,17 +115,44 @@ struct Metric {
     value: fn(&SweepRow) -> (f64, f64),
     /// The target line in this panel's unit, if the target is of this kind.
     target: Option<(f64, String)>,
+    /// More reference lines in this panel's unit (`--plot-levels`).
+    levels: Vec<(f64, String)>,
 }
 
-/// What the points are grouped and coloured by: h, plus the iteration when several are swept.
+/// What the points are grouped and coloured by: for the quadratic its h (plus the iteration
+/// when several are swept; `quadratic h ...` when other methods are in the plot too); nlerp and
+/// the recurrence by name.
 fn method_of(rows: &[SweepRow]) -> impl Fn(&SweepRow) -> String {
-    let several_iters = rows.iter().any(|r| r.iter != rows[0].iter);
+    let quadratic = |r: &SweepRow| r.method == "quadratic";
+    let several_iters = rows.iter().filter(|r| quadratic(r)).any(|r| {
+        rows.iter()
+            .find(|q| quadratic(q))
+            .is_some_and(|q| q.iter != r.iter)
+    });
+    let mixed = rows.iter().any(|r| !quadratic(r));
     move |r: &SweepRow| {
-        if several_iters {
+        if !quadratic(r) {
+            return r.method.clone();
+        }
+        let h = if several_iters {
             format!("{} {}", r.h, r.iter)
         } else {
             r.h.clone()
+        };
+        if mixed {
+            format!("quadratic h {h}")
+        } else {
+            h
         }
+    }
+}
+
+/// A group's legend entry: `h ...` where the plot holds the quadratic alone.
+fn legend_of(rows: &[SweepRow], key: &str) -> String {
+    if rows.iter().all(|r| r.method == "quadratic") {
+        format!("h {key}")
+    } else {
+        key.to_string()
     }
 }
 
@@ -123,6 +160,7 @@ fn chart<DB: DrawingBackend>(
     root: &DrawingArea<DB, plotters::coord::Shift>,
     rows: &[SweepRow],
     target: Option<Target>,
+    levels: &[f64],
 ) -> Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     root.fill(&WHITE)?;
     let (top, bottom) = root.split_vertically(SIZE.1 / 2);
@@ -146,6 +184,10 @@ fn chart<DB: DrawingBackend>(
             axis: "max err_vec",
             value: |r| (r.max_err_vec, r.floor_max_err_vec),
             target: lsb8,
+            levels: levels
+                .iter()
+                .map(|&x| (x / 255.0, format!("{x} levels")))
+                .collect(),
         },
     )?;
     panel(
@@ -157,6 +199,7 @@ fn chart<DB: DrawingBackend>(
             axis: "max err_ang (deg)",
             value: |r| (r.max_err_ang_deg, r.floor_max_err_ang_deg),
             target: ang,
+            levels: Vec::new(),
         },
     )
 }
@@ -186,6 +229,7 @@ fn panel<DB: DrawingBackend>(
             [v, f]
         })
         .chain(m.target.as_ref().map(|t| t.0))
+        .chain(m.levels.iter().map(|l| l.0))
         .filter(|e| *e > 0.0 && e.is_finite())
         .collect();
     let lo = vals.iter().copied().fold(f64::INFINITY, f64::min).min(1.0) / 2.0;
@@ -254,6 +298,23 @@ fn panel<DB: DrawingBackend>(
             label_font.clone().color(&TARGET_COLOUR),
         ))?;
     }
+    for (k, (v, text)) in m.levels.iter().enumerate() {
+        let s = chart.draw_series(LineSeries::new(
+            [(x0, *v), (x1, *v)],
+            LEVEL_COLOUR.stroke_width(1),
+        ))?;
+        if k == 0 {
+            s.label("8-bit levels compared").legend(|(x, y)| {
+                PathElement::new([(x, y), (x + 20, y)], LEVEL_COLOUR.stroke_width(1))
+            });
+        }
+        let at = on_area(chart.backend_coord(&(x0, *v)));
+        area.draw(&Text::new(
+            text.clone(),
+            (at.0 + 6, at.1 - 16),
+            label_font.clone().color(&LEVEL_COLOUR),
+        ))?;
+    }
     // Floor labels at the right end, pushed apart where floors lie close.
     let mut label_y: Vec<i32> = Vec::new();
     for (k, (f, ks)) in floors.iter().enumerate() {
@@ -293,7 +354,7 @@ fn panel<DB: DrawingBackend>(
                     .filter(|r| &method(r) == k && !r.pareto)
                     .map(|r| Circle::new(point(r), 3, c.mix(0.55).filled())),
             )?
-            .label(format!("h {k}"))
+            .label(legend_of(rows, k))
             .legend(move |(x, y)| Circle::new((x + 10, y), 4, c.filled()));
     }
     let mut front: Vec<&SweepRow> = rows.iter().filter(shown).filter(|r| r.pareto).collect();
