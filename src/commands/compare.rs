@@ -13,12 +13,21 @@ use crate::sweep::axes::parse_int_list;
 use crate::sweep::evaluate::Prepared;
 use crate::workload::args::WorkloadArgs;
 use anyhow::bail;
+use rtl_model::config::Method;
 use std::path::PathBuf;
 
 #[derive(clap::Args, Debug)]
 pub struct CompareArgs {
     #[command(flatten)]
     pub workload: WorkloadArgs,
+    /// The methods to compare, a comma list (quadratic, nlerp, recurrence).
+    #[arg(
+        long,
+        value_name = "LIST",
+        value_delimiter = ',',
+        default_value = "quadratic,nlerp,recurrence"
+    )]
+    pub methods: Vec<Method>,
     /// The 8-bit levels to compare at, a comma list, each above 0 and at most 255.
     #[arg(long, value_name = "LIST", value_delimiter = ',', default_value = "1,0.5,0.25", value_parser = level)]
     pub levels: Vec<f64>,
@@ -58,6 +67,9 @@ fn level(s: &str) -> Result<f64, String> {
 pub fn run(a: CompareArgs) -> anyhow::Result<()> {
     a.workload.validate()?;
     let fracs: Vec<u32> = parse_int_list("--frac", &a.frac)?;
+    if let Some(m) = crate::sweep::axes::first_repeat(&a.methods) {
+        bail!("--methods: {m} is listed twice");
+    }
     if let Some(f) = fracs.iter().find(|f| !(1..=40).contains(*f)) {
         bail!("--frac {}: {f} is outside 1..=40", a.frac);
     }
@@ -82,7 +94,10 @@ pub fn run(a: CompareArgs) -> anyhow::Result<()> {
         let req = Request {
             levels: a.levels.clone(),
             fracs,
-            candidates: candidates(search.max_angle_deg, a.workload.max_len),
+            candidates: candidates(search.max_angle_deg, a.workload.max_len)
+                .into_iter()
+                .filter(|c| a.methods.contains(&c.method))
+                .collect(),
             optimize: !a.no_optimize,
         };
         let progress = Progress::new(1, "compare", a.quiet);
