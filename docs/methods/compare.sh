@@ -1,25 +1,36 @@
 #!/bin/sh
-# The README's "Which h is cheapest" numbers and pictures: every h method over --frac 6..=22 on
-# the default workload (spans up to 30 deg) and on spans up to 90 deg; the rows go to a
-# temporary folder (sweep_30.json, sweep_90.json), the Pareto plots to docs/img/methods_30.png and
-# methods_90.png, and the cheapest design point per h at 1, 0.5 and 0.25 8-bit levels to stdout.
+# The README's methods comparison ("Which method is cheapest at 1, 0.5 and 0.25 8-bit levels?"):
+# `spanshade compare` on the default workload (2000 random spans up to 30 deg, len 2..256, seed 1)
+# and on the same spans up to 90 deg. For each it prints the table (the cheapest design of each
+# method at each level, how it was found, its cost and the ratio to the cheapest method), redraws
+# docs/img/methods_30.png and methods_90.png, and keeps every measured point in
+# $OUT/compare_30.json and compare_90.json (OUT defaults to a temporary folder).
 # Usage (from the repository root): docs/methods/compare.sh [path/to/spanshade]
+# It takes about 15 minutes of CPU (most of it the optimizer: 2 cores, -j 2); QUICK=1 skips the
+# optimizer (uniform designs only, under a minute).
 set -eu
 S=${1:-spanshade}
-D=$(mktemp -d)
-mkdir -p docs/img
+OUT=${OUT:-$(mktemp -d)}
+mkdir -p docs/img "$OUT"
+EXTRA=""
+if [ "${QUICK:-}" = 1 ]; then EXTRA="--no-optimize"; fi
 for ang in 30 90; do
-  "$S" sweep --max-angle "$ang" --frac 6..=22 \
-    --h "exact,cheb2,cheb3,minimax2@$ang,minimax3@$ang,rsqrt:4,2,rsqrt:6,1,rsqrt:8,1" \
-    --format json --output "$D/sweep_$ang.json" --plot "docs/img/methods_$ang.png" \
-    >/dev/null 2>&1
-  for level in 1 0.5 0.25; do
-    jq -r --arg ang "$ang" --argjson lv "$level" '
-      group_by(.h) | sort_by(.[0].config) | .[] | . as $g
-      | (map(select(.max_err_lsb8 <= $lv)) | min_by(.cost_bits)) as $b
-      | "\($ang) deg, <= \($lv) levels: \($g[0].h | .+ " " * (14 - length)) "
-        + (if $b then "\($b.cost_bits) bits (\($b.label))" else "not met at frac <= 22" end)
-    ' "$D/sweep_$ang.json"
-  done
+  echo "spans up to $ang deg:"
+  # shellcheck disable=SC2086
+  "$S" compare -q --max-angle "$ang" --levels 1,0.5,0.25 --frac 6..=24 $EXTRA \
+    --plot "docs/img/methods_$ang.png" --points "$OUT/compare_$ang.json"
+  # each variant's cheapest uniform design per level (the h of the quadratic, the rsqrt unit of
+  # the others), from the points compare measured
+  if command -v jq >/dev/null; then
+    for level in 1 0.5 0.25; do
+      jq -r --argjson lv "$level" '
+        .uniform | group_by([.method, .variant]) | .[] | . as $g
+        | (map(select(.max_err_lsb8 <= $lv and .overflows == 0)) | min_by(.cost_bits)) as $b
+        | "  <= \($lv) levels: \($g[0].method) \($g[0].variant): "
+          + (if $b then "\($b.cost_bits) bits (--frac \($b.frac))"
+             else "not met (floor \($g[0].floor_lsb8))" end)
+      ' "$OUT/compare_$ang.json"
+    done
+  fi
 done
-echo "rows: $D"
+echo "points: $OUT"
