@@ -88,7 +88,7 @@ fn the_uniform_answers_are_the_sweeps_and_the_optimized_ones_are_optimizes() {
                     &["--h", "cheb2,cheb3,minimax2@30,minimax3@30"],
                     level,
                 ),
-                m => sweep_cheapest("10..=16", &["--method", m], level),
+                m => sweep_cheapest("10..=16", &["--method", m, "--rsqrt", "4,1,5,1,6,1"], level),
             };
             assert_eq!(
                 sweep.as_ref().map(|s| s.0),
@@ -99,9 +99,17 @@ fn the_uniform_answers_are_the_sweeps_and_the_optimized_ones_are_optimizes() {
                 assert!(sweep.unwrap().1.contains(&format!("frac={f}")), "{r}");
             }
             // the optimized answer: optimize's for that method and level
+            let mut extra = vec!["--target-lsb8".to_string(), level.to_string()];
+            if let Some(u) = r["optimized_variant"]
+                .as_str()
+                .and_then(|v| v.strip_prefix("rsqrt "))
+            {
+                extra.extend(["--rsqrt".to_string(), u.to_string()]);
+            }
+            let extra: Vec<&str> = extra.iter().map(|s| s.as_str()).collect();
             let opt = spanshade(&args(
                 &["optimize", "-q", "--method", method, "--format", "json"],
-                &["--target-lsb8", &level.to_string()],
+                &extra,
             ));
             match r["optimized_cost"].as_u64() {
                 Some(c) => {
@@ -171,7 +179,14 @@ fn the_recurrence_is_compared_too_and_the_table_names_the_cheapest() {
         by("recurrence")["uniform_cost"].as_u64(),
         sweep_cheapest(
             "12..=18",
-            &["--method", "recurrence", "--max-angle", "90"],
+            &[
+                "--method",
+                "recurrence",
+                "--rsqrt",
+                "4,2,5,2,6,2",
+                "--max-angle",
+                "90"
+            ],
             1.0
         )
         .map(|s| s.0)

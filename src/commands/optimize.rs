@@ -234,8 +234,9 @@ fn table_rows(rows: &[RegisterRow]) -> Vec<TableRow<'_>> {
 fn summary_text(s: &Summary) -> String {
     let h = human_f64;
     let mut t = String::new();
-    let choices = match (&s.h, &s.iter) {
-        (Some(h), Some(i)) => format!("{}, h {h}, {i}", s.method),
+    let choices = match (&s.h, &s.iter, &s.rsqrt) {
+        (Some(h), Some(i), _) => format!("{}, h {h}, {i}", s.method),
+        (_, _, Some(u)) => format!("{}, rsqrt {u}", s.method),
         _ => s.method.clone(),
     };
     t += &format!(

@@ -376,6 +376,7 @@ pub fn optimize(
         method: best.cfg.method.to_string(),
         h: quadratic.then(|| best.cfg.h.to_string()),
         iter: quadratic.then(|| best.cfg.iter.to_string()),
+        rsqrt: best.cfg.method_rsqrt().map(|u| u.to_string()),
         rounding: best.cfg.rounding.to_string(),
         overflow: best.cfg.overflow.to_string(),
         cost_model: req.cost.name().to_string(),

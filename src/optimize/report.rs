@@ -29,6 +29,8 @@ pub struct Summary {
     /// The quadratic's h and iteration (empty for the methods that have none).
     pub h: Option<String>,
     pub iter: Option<String>,
+    /// nlerp's and the recurrence's rsqrt unit, `S,I` (empty for the quadratic).
+    pub rsqrt: Option<String>,
     pub rounding: String,
     pub overflow: String,
     pub cost_model: String,

@@ -132,7 +132,10 @@ fn method_of(rows: &[SweepRow]) -> impl Fn(&SweepRow) -> String {
     let mixed = rows.iter().any(|r| !quadratic(r));
     move |r: &SweepRow| {
         if !quadratic(r) {
-            return r.method.clone();
+            return match r.rsqrt.as_str() {
+                "" => r.method.clone(),
+                u => format!("{} rsqrt {u}", r.method),
+            };
         }
         let h = if several_iters {
             format!("{} {}", r.h, r.iter)
