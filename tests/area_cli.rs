@@ -20,16 +20,30 @@ const TINY: &[&str] = &[
     "--area",
 ];
 
+/// The stage rows of one flow, and its total row.
+fn stages_and_total<'a>(
+    rows: &'a [serde_json::Value],
+    flow: &str,
+) -> (Vec<&'a serde_json::Value>, &'a serde_json::Value) {
+    let r: Vec<_> = rows.iter().filter(|r| r["flow"] == flow).collect();
+    let (total, stages): (Vec<_>, Vec<_>) = r.into_iter().partition(|r| r["stage"] == "total");
+    assert_eq!(total.len(), 1, "one {flow} total row");
+    (stages, total[0])
+}
+
 #[test]
-fn area_counts_cells_per_flow_and_caches_them() {
+fn area_counts_cells_per_stage_and_flow_and_caches_them() {
     if !require_tools(&["yosys"]) {
         return;
     }
     let cache = tempfile::tempdir().unwrap();
+    let out = tempfile::tempdir().unwrap();
     let run = || {
         let o = cmd()
             .args(TINY)
-            .args(["--format", "json", "--cache-dir"])
+            .args(["--format", "json", "--force", "--out"])
+            .arg(out.path())
+            .arg("--cache-dir")
             .arg(cache.path())
             .output()
             .unwrap();
@@ -41,20 +55,52 @@ fn area_counts_cells_per_flow_and_caches_them() {
         notes.contains("flow gates: synth") && notes.contains("flow lut: synth_ice40"),
         "{notes}"
     );
+    // The design point the rows are of, as `rtl --out` wrote it.
+    let toml = std::fs::read_to_string(out.path().join("design.toml")).unwrap();
+    let cfg = rtl_model::config::DatapathConfig::from_toml_str(&toml).unwrap();
+    let table = spanshade::sweep::cost::stage_registers(&cfg);
     let rows: serde_json::Value = serde_json::from_slice(&first).unwrap();
     let rows = rows.as_array().unwrap();
+    let n = |r: &serde_json::Value, k: &str| r[k].as_u64().unwrap_or_else(|| panic!("{k}: {r}"));
     for flow in ["gates", "lut"] {
-        let r: Vec<_> = rows.iter().filter(|r| r["flow"] == flow).collect();
-        assert!(!r.is_empty(), "no {flow} rows");
-        for row in r {
-            assert!(row["yosys"].as_str().unwrap().starts_with("Yosys"));
-            if row["stage"] == "top" {
-                // the top only connects the stages (rtl_model::back): no cells of its own
-                assert_eq!(row["cells"].as_u64(), Some(0), "{row}");
-                continue;
-            }
-            assert!(row["registers"].as_u64().unwrap() > 50, "{row}");
-            assert!(row["logic"].as_u64().unwrap() > row["registers"].as_u64().unwrap());
+        let (stages, total) = stages_and_total(rows, flow);
+        let names: Vec<&str> = stages
+            .iter()
+            .map(|r| r["stage"].as_str().unwrap())
+            .collect();
+        assert_eq!(names, ["setup", "iteration", "top"], "{flow}");
+        let mut keys = vec!["registers", "logic", "cells"];
+        if flow == "lut" {
+            keys.extend(["luts", "carries", "brams"]);
+        }
+        for k in keys {
+            let sum: u64 = stages.iter().map(|r| n(r, k)).sum();
+            assert_eq!(
+                sum,
+                n(total, k),
+                "{flow}: the stages' {k} add up to the total"
+            );
+        }
+        for r in &stages {
+            assert!(r["yosys"].as_str().unwrap().starts_with("Yosys"));
+            assert_eq!(n(r, "cells"), n(r, "registers") + n(r, "logic"), "{r}");
+        }
+        let top = stages[2];
+        assert_eq!(n(top, "cells"), 0, "the top only wires the stages: {top}");
+        // Flip-flops per stage are the stage's register bits from the register table: every
+        // data and control bit, and of the overflow-flag word those bits Yosys cannot prove
+        // constant (a unit the design has not, a register that cannot overflow).
+        for (r, t) in stages.iter().zip(&table) {
+            assert_eq!(r["stage"], t.stage);
+            let ff = n(r, "registers");
+            assert!(
+                t.data <= ff && ff <= t.data + t.flag_word,
+                "{flow} {}: {ff} flip-flops, the table has {} data bits + a {}-bit flag word",
+                t.stage,
+                t.data,
+                t.flag_word
+            );
+            assert!(n(r, "logic") > ff / 2, "{r}");
         }
     }
     let files = std::fs::read_dir(cache.path()).unwrap().count();
@@ -319,4 +365,169 @@ fn optimize_cost_gates_refuses_exact_h_and_reports_a_failing_run() {
                 .and(predicate::str::contains("design point h cheb2"))
                 .and(predicate::str::contains("panicked").not()),
         );
+}
+
+/// The `gates` cells of a design point by `rtl --area --flow gates` (its total row, or its one
+/// module's row).
+fn gates_of(design: &[&str], cache: &Path) -> u64 {
+    let o = cmd()
+        .arg("rtl")
+        .args(design)
+        .args([
+            "--area",
+            "--flow",
+            "gates",
+            "--format",
+            "json",
+            "--cache-dir",
+        ])
+        .arg(cache)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let rows: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let rows = rows.as_array().unwrap();
+    assert!(
+        rows.iter().all(|r| r["flow"] == "gates"),
+        "--flow gates alone"
+    );
+    let total = rows
+        .iter()
+        .find(|r| r["stage"] == "total")
+        .or_else(|| (rows.len() == 1).then(|| &rows[0]))
+        .expect("a total row");
+    total["cells"].as_u64().unwrap()
+}
+
+/// One fraction bit more (and one bit wider, so the integer bits stay): `s8f6` -> `s9f7`.
+fn one_frac_bit_wider(fmt: &str) -> String {
+    let (sign, rest) = fmt.split_at(1);
+    let (w, f) = rest.split_once('f').unwrap();
+    let (w, f): (u32, u32) = (w.parse().unwrap(), f.parse().unwrap());
+    format!("{sign}{}f{}", w + 1, f + 1)
+}
+
+/// `optimize --cost gates` on a tiny space (every register at `--frac 4` but N, max_len 4):
+/// the answer's cost is in synthesized cells, an independent synthesis of the written design
+/// gets the same number, and the design with N one fraction bit wider (the descent's last
+/// step back) is no cheaper by gates.
+#[test]
+fn optimize_cost_gates_reports_synthesized_cells_no_worse_than_a_wider_neighbour() {
+    if !require_tools(&["yosys"]) {
+        return;
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let cache = dir.path().join("cache");
+    let toml = dir.path().join("answer.toml");
+    let o = cmd()
+        .args([
+            "optimize",
+            "--cost",
+            "gates",
+            "--h",
+            "cheb2",
+            "--frac",
+            "4",
+            "--free",
+            "N",
+            "--max-len",
+            "4",
+            "--spans",
+            "20",
+            "--target-lsb8",
+            "40",
+            "--format",
+            "json",
+            "--quiet",
+            "--output",
+        ])
+        .arg(&toml)
+        .arg("--cache-dir")
+        .arg(&cache)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let doc: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let s = &doc["summary"];
+    assert_eq!(s["cost_model"], "gates", "{s}");
+    let cost = s["cost"].as_u64().unwrap();
+    let start = s["start_cost"].as_u64().unwrap();
+    assert!(cost > 0 && cost <= start, "answer {cost} vs start {start}");
+    let n = doc["registers"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["register"] == "N")
+        .expect("an N row")["format"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let t = toml.to_str().unwrap();
+    let fresh = dir.path().join("fresh");
+    assert_eq!(
+        gates_of(&["--config", t], &fresh),
+        cost,
+        "an independent synthesis of the answer gets the reported cells"
+    );
+    let wider = format!("N={}", one_frac_bit_wider(&n));
+    let alt = gates_of(&["--config", t, "--fmt", &wider], &cache);
+    assert!(
+        alt >= cost,
+        "--fmt {wider}: {alt} gates < the answer's {cost}"
+    );
+}
+
+#[test]
+fn the_yosys_timeout_and_the_flows_are_validated_flags() {
+    for (args, needle) in [
+        (&["--yosys-timeout", "0"][..], "--yosys-timeout"),
+        (&["--flow", "asic"][..], "--flow"),
+    ] {
+        cmd().args(TINY).args(args).assert().code(2).stderr(
+            predicate::str::contains(needle).and(predicate::str::contains("panicked").not()),
+        );
+    }
+}
+
+/// `--quiet` drops the progress and the notes, never a result: the sweep's answer and its
+/// bits-vs-synthesis report stay (on stderr beside CSV), and optimize's summary too.
+#[test]
+fn quiet_keeps_the_requested_reports() {
+    if !require_tools(&["yosys"]) {
+        return;
+    }
+    let cache = tempfile::tempdir().unwrap();
+    let o = cmd()
+        .args(SWEEP)
+        .arg("--quiet")
+        .arg("--cache-dir")
+        .arg(cache.path())
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(
+        err.contains("bits vs gates: Spearman rank correlation")
+            && err.contains("cheapest meeting the target"),
+        "{err}"
+    );
+    assert!(!err.contains("synthesizing"), "a note under --quiet: {err}");
+    let o = cmd()
+        .args([
+            "optimize",
+            "--h",
+            "exact",
+            "--max-len",
+            "32",
+            "--spans",
+            "200",
+            "--format",
+            "csv",
+            "--quiet",
+        ])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    assert!(err.contains("target: ") && err.contains("cost: "), "{err}");
 }

@@ -111,7 +111,7 @@ pub fn with_table_int_bits(start: Format, frac: i32) -> Option<Format> {
 /// cost: under `fdiff` not t and A, under `horner` not W and D, under `exact` not coef; under
 /// `nlerp` and `recurrence` their own registers (and `in`, `dt`, `N`).
 pub fn sized_registers(cfg: &DatapathConfig, coster: &Coster) -> anyhow::Result<Vec<RegId>> {
-    let base = coster.cost(cfg)?;
+    let base = coster.structural(cfg);
     let mut out = Vec::new();
     for r in REGISTERS
         .iter()
@@ -129,7 +129,7 @@ pub fn sized_registers(cfg: &DatapathConfig, coster: &Coster) -> anyhow::Result<
             Ok(g) => c.formats.set(r, g),
             Err(_) => continue,
         }
-        if coster.cost(&c)? != base {
+        if coster.structural(&c) != base {
             out.push(r);
         }
     }
