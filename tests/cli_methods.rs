@@ -168,22 +168,6 @@ fn a_methods_design_point_round_trips_through_toml() {
     assert_ne!(stdout(&a), stdout(&c), "5,1 is not the default unit");
 }
 
-#[test]
-fn rtl_refuses_the_methods_it_does_not_emit() {
-    let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("rtl");
-    for m in ["nlerp", "recurrence"] {
-        let o = spanshade(&["rtl", "--out", out.to_str().unwrap(), "--method", m]);
-        assert!(!o.status.success());
-        let e = stderr(&o);
-        assert!(
-            e.contains(&format!("--method {m} has no RTL emitter")),
-            "{e}"
-        );
-        assert!(!out.exists(), "nothing written");
-    }
-}
-
 /// `--rsqrt S,I` sweeps the unit of nlerp and the recurrence: a column of its own, fewer
 /// Newton steps cost less and err more.
 #[test]
@@ -338,4 +322,48 @@ fn the_methods_rsqrt_units_are_traced() {
         let gtkw = std::fs::read_to_string(vcd.with_extension("gtkw")).unwrap();
         assert!(gtkw.contains(group), "{method}: savefile group {group}");
     }
+}
+
+/// A golden set records its rsqrt units' seed ROMs in `[rom]` (RTL can be written from the set
+/// alone), and `golden --check` compares them with the model's.
+#[test]
+fn golden_sets_record_the_methods_seed_roms_and_check_them() {
+    let dir = tempfile::tempdir().unwrap();
+    for (method, table, other, words, first) in [
+        ("nlerp", "ny_seed", "rsqrt_seed", 24, 8),
+        ("recurrence", "rsqrt_seed", "ny_seed", 24, 8),
+    ] {
+        let out = dir.path().join(method);
+        let o = out.to_str().unwrap();
+        let w = spanshade(&[
+            "golden", "--out", o, "--method", method, "--rsqrt", "5,1", "--spans", "3",
+        ]);
+        assert!(w.status.success(), "{}", stderr(&w));
+        let path = out.join("manifest.toml");
+        let mut m: toml::Table = toml::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        let rom = m["rom"].as_table().unwrap().clone();
+        let seed = rom[table].as_table().unwrap();
+        assert_eq!(seed["unit"].as_str(), Some("5,1"), "{method}");
+        assert_eq!(seed["first_index"].as_integer(), Some(first));
+        assert_eq!(
+            seed["words"].as_array().unwrap().len(),
+            words,
+            "3·2^(S-2) words"
+        );
+        assert!(!rom.contains_key(other), "{method} has no {other}");
+        assert!(spanshade(&["golden", "--check", o]).status.success());
+        // one seed word changed: the check names [rom]
+        let mut bad = rom.clone();
+        let s = bad[table].as_table_mut().unwrap();
+        s["words"].as_array_mut().unwrap()[3] = toml::Value::String("0000".into());
+        m.insert("rom".into(), toml::Value::Table(bad));
+        std::fs::write(&path, toml::to_string(&m).unwrap()).unwrap();
+        let c = spanshade(&["golden", "--check", o]);
+        assert_eq!(c.status.code(), Some(1), "{method}: {}", stderr(&c));
+        let all = format!("{}{}", stdout(&c), stderr(&c));
+        assert!(all.contains("[rom]"), "{all}");
+    }
+    // a quadratic set without an rsqrt unit has neither table (its manifest is as before)
+    let q = std::fs::read_to_string("tests/golden/default/manifest.toml").unwrap();
+    assert!(!q.contains("rsqrt_seed") && !q.contains("ny_seed"));
 }
