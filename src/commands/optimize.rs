@@ -3,8 +3,10 @@
 use crate::cost::{CostArgs, Coster};
 use crate::design::DesignArgs;
 use crate::optimize::report::{RegisterRow, Summary};
-use crate::optimize::validate::validation_workload;
-use crate::optimize::{optimize, Outcome, Request, H_CANDIDATES};
+use crate::optimize::validate::{
+    validation_workload, DEFAULT_VALIDATE_SEED, VALIDATE_SPANS_FACTOR,
+};
+use crate::optimize::{optimize, Outcome, Request};
 use crate::output::file::{check_writable, write_file};
 use crate::output::stdout::{note_raw, print};
 use crate::output::{human_f64, render, OutputFormat};
@@ -16,12 +18,6 @@ use crate::workload::args::WorkloadArgs;
 use anyhow::{anyhow, bail};
 use rtl_model::config::RegId;
 use std::path::PathBuf;
-
-/// The validation workload's seed unless `--validate-seed` is given (the next one up if the
-/// search uses it).
-pub const DEFAULT_VALIDATE_SEED: u64 = 20261214;
-/// The validation workload has this many times the search's spans unless `--validate-spans`.
-pub const VALIDATE_SPANS_FACTOR: usize = 4;
 
 #[derive(clap::Args, Debug)]
 pub struct OptimizeArgs {
@@ -117,22 +113,15 @@ fn plan(a: &OptimizeArgs) -> anyhow::Result<(Request, WorkloadArgs, WorkloadArgs
     if let Some(p) = &a.output {
         check_writable(p, "--output")?;
     }
-    // A synthesized cost needs hardware: `exact` h has none, so it is no candidate then (and
-    // a base that fixes it is refused by name).
+    // A synthesized cost needs hardware: a base that fixes `exact` h is refused by name.
+    // Without a fixed h the optimizer chooses among its default candidates for the workload's
+    // angle (the quadratic's; nlerp and recurrence have no h).
     let coster = Coster::new(&a.cost);
+    coster.check(&base)?;
     let h_candidates = if h_fixed {
-        coster.check(&base)?;
         vec![base.h.clone()]
     } else {
-        H_CANDIDATES
-            .iter()
-            .filter(|h| {
-                let mut b = base.clone();
-                b.h = (*h).clone();
-                coster.check(&b).is_ok()
-            })
-            .cloned()
-            .collect()
+        Vec::new()
     };
     let req = Request {
         h_candidates,
@@ -251,9 +240,14 @@ fn table_rows(rows: &[RegisterRow]) -> Vec<TableRow<'_>> {
 fn summary_text(s: &Summary) -> String {
     let h = human_f64;
     let mut t = String::new();
+    let choices = match (&s.h, &s.iter, &s.rsqrt) {
+        (Some(h), Some(i), _) => format!("{}, h {h}, {i}", s.method),
+        (_, _, Some(u)) => format!("{}, rsqrt {u}", s.method),
+        _ => s.method.clone(),
+    };
     t += &format!(
-        "\ntarget: {} (h {}, {}, {}, {}; cost model {})\n",
-        s.target, s.h, s.iter, s.rounding, s.overflow, s.cost_model
+        "\ntarget: {} ({choices}, {}, {}; cost model {})\n",
+        s.target, s.rounding, s.overflow, s.cost_model
     );
     t += &format!(
         "cost: {} {u}, {}% below the cheapest uniform design (--frac {}: {} {u}); search started at --frac {} ({} {u} with integer bits from ranges)\n",
