@@ -49,6 +49,7 @@ pub struct DesignArgs {
 impl DesignArgs {
     /// The design point these flags describe, validated.
     pub fn resolve(&self) -> anyhow::Result<DatapathConfig> {
+        check_fmt_repeats(&self.fmt)?;
         let mut cfg = match &self.config {
             Some(path) => load_config(path)?,
             None => DatapathConfig::default(),
@@ -130,6 +131,29 @@ impl DesignArgs {
         }
         Ok(())
     }
+}
+
+/// `--fmt` given twice for one register is an error: the second would silently replace the
+/// first.
+pub fn check_fmt_repeats(specs: &[String]) -> anyhow::Result<()> {
+    let mut seen: Vec<(RegId, &str)> = Vec::new();
+    for spec in specs {
+        // a malformed spec or an unknown register is named where the spec is applied
+        let Some(r) = spec
+            .split_once('=')
+            .and_then(|(reg, _)| reg.parse::<RegId>().ok())
+        else {
+            continue;
+        };
+        if let Some((_, first)) = seen.iter().find(|(x, _)| *x == r) {
+            return Err(anyhow!(
+                "--fmt {spec}: register {} is already given by --fmt {first}",
+                r.name()
+            ));
+        }
+        seen.push((r, spec));
+    }
+    Ok(())
 }
 
 pub fn load_config(path: &std::path::Path) -> anyhow::Result<DatapathConfig> {

@@ -249,3 +249,52 @@ fn a_design_toml_without_a_format_it_uses_is_an_error_naming_register_and_file()
         "{err}"
     );
 }
+
+#[test]
+fn fmt_twice_for_one_register_is_refused_not_last_wins() {
+    for cmd in [
+        &["config"][..],
+        &["span", "--nl", "1,0,0", "--np", "0,1,0", "--len", "4"],
+        &["sweep", "--spans", "2", "-q"],
+    ] {
+        let mut args = cmd.to_vec();
+        args.extend([
+            "--fmt", "W=s26f24", "--fmt", "N=s24f22", "--fmt", "W=s20f18",
+        ]);
+        assert_fails_naming(
+            &args,
+            2,
+            "--fmt W=s20f18: register W is already given by --fmt W=s26f24",
+        );
+    }
+    // different registers are fine
+    let o = spanshade(&["config", "--fmt", "W=s26f24", "--fmt", "N=s24f22"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+#[test]
+fn obj_with_an_unknown_statement_is_an_error_naming_the_line() {
+    use spanshade::mesh::obj::parse;
+    let tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    for (extra, word) in [
+        ("vv 1 2 3\n", "vv"),
+        ("curv 0 1 1 2\n", "curv"),
+        ("F 1 2 3\n", "F"),
+    ] {
+        let text = format!("{tri}{extra}f 1 2 3\n");
+        let e = parse(text.as_bytes(), "m.obj")
+            .err()
+            .expect(word)
+            .to_string();
+        assert!(
+            e.contains(&format!("m.obj:4: unknown OBJ statement `{word}`")),
+            "{e}"
+        );
+    }
+    // the statements that do not change the shape still load, comments and blank lines too
+    let text = format!(
+        "# a comment\n\nmtllib m.mtl\no tri\ng side\ns 1\n{tri}vt 0 0\nvn 0 0 1\nusemtl red\nf 1//1 2//1 3//1\nl 1 2\n"
+    );
+    let (mesh, _) = parse(text.as_bytes(), "m.obj").unwrap();
+    assert_eq!(mesh.triangles.len(), 1);
+}

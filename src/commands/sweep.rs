@@ -89,7 +89,8 @@ pub struct SweepArgs {
     /// a job array: combine the N outputs (csv or json) with `spanshade merge`.
     #[arg(long, value_name = "K/N")]
     pub shard: Option<String>,
-    /// Spans per chunk of the streamed workload (a multiple of 32; results do not depend on it).
+    /// Spans per chunk of the streamed workload (rounded up to a multiple of 32; results do not
+    /// depend on it).
     #[arg(long, value_name = "N", hide = true)]
     pub chunk_spans: Option<usize>,
     /// Design points per pass over the workload (results do not depend on it).
@@ -114,6 +115,7 @@ pub struct SweepPlan {
 impl SweepArgs {
     pub fn plan(&self) -> anyhow::Result<SweepPlan> {
         self.workload.validate()?;
+        crate::design::check_fmt_repeats(&self.fmt)?;
         let mut base = match &self.config {
             Some(p) => load_config(p)?,
             None => DatapathConfig::default(),

@@ -1,5 +1,6 @@
 //! Wavefront OBJ through `tobj`: polygons triangulated, all objects of the file merged into one
-//! mesh, materials ignored (the renderer has one material).
+//! mesh, materials ignored (the renderer has one material). A statement tobj would skip
+//! silently (a typo, free-form geometry) is an error naming its line ([`check_statements`]).
 
 use super::{normals, Mesh, MeshReport};
 use crate::reference::V3;
@@ -14,8 +15,35 @@ pub fn load(path: &Path, what: &str) -> anyhow::Result<(Mesh, MeshReport)> {
     parse(&bytes, what)
 }
 
+/// The statements read (`v`, `vn`, `f`) and those skipped because they do not change the
+/// shape: texture coordinates, parameter-space vertices, object and group names, smoothing and
+/// merging groups, materials, points and lines.
+const STATEMENTS: &[&str] = &[
+    "v", "vn", "f", "vt", "vp", "o", "g", "s", "mg", "mtllib", "usemtl", "l", "p",
+];
+
+/// Every statement of the file is one of [`STATEMENTS`] (or a comment): tobj skips any other
+/// without a word, and a typo (`vv 1 0 0`) or a free-form surface (`curv`, `surf`) would
+/// silently change the mesh.
+pub fn check_statements(bytes: &[u8], what: &str) -> anyhow::Result<()> {
+    for (i, line) in bytes.split(|&b| b == b'\n').enumerate() {
+        let line = String::from_utf8_lossy(line);
+        let Some(word) = line.split_whitespace().next() else {
+            continue;
+        };
+        if !word.starts_with('#') && !STATEMENTS.contains(&word) {
+            bail!(
+                "{what}:{}: unknown OBJ statement `{word}` (read: v, vn, f; skipped: vt, vp, o, g, s, mg, mtllib, usemtl, l, p)",
+                i + 1
+            );
+        }
+    }
+    Ok(())
+}
+
 /// Parse OBJ text already in memory.
 pub fn parse(bytes: &[u8], what: &str) -> anyhow::Result<(Mesh, MeshReport)> {
+    check_statements(bytes, what)?;
     let opts = tobj::LoadOptions {
         triangulate: true,
         single_index: true,
