@@ -298,3 +298,45 @@ fn obj_with_an_unknown_statement_is_an_error_naming_the_line() {
     let (mesh, _) = parse(text.as_bytes(), "m.obj").unwrap();
     assert_eq!(mesh.triangles.len(), 1);
 }
+
+#[test]
+fn sweep_axes_that_change_no_design_point_are_refused() {
+    let base = [
+        "sweep", "--spans", "2", "--frac", "10", "-q", "--method", "nlerp",
+    ];
+    for (extra, needle) in [
+        (
+            &["--h", "exact,cheb2"][..],
+            "--h exact,cheb2: the quadratic's",
+        ),
+        (&["--iter", "horner"], "--iter horner: the quadratic's"),
+        (
+            &["--vary", "W.frac=10..=11"],
+            "--vary W.frac=10..=11: register W is in no",
+        ),
+        (
+            &["--fmt", "G=s20f18"],
+            "--fmt G=s20f18: register G is in no",
+        ),
+    ] {
+        let mut args = base.to_vec();
+        args.extend_from_slice(extra);
+        assert_fails_naming(&args, 2, needle);
+    }
+    // with a quadratic point among them they change something
+    let o = spanshade(&[
+        "sweep",
+        "--spans",
+        "2",
+        "--frac",
+        "10",
+        "-q",
+        "--method",
+        "nlerp,quadratic",
+        "--h",
+        "exact,cheb2",
+        "--vary",
+        "W.frac=10..=11",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}

@@ -203,6 +203,13 @@ impl SweepArgs {
             bail!("--shard: give --format csv or --format json (what `spanshade merge` reads)");
         }
         let mut points = axes.points(&base, &self.fmt)?;
+        crate::sweep::applies::check(
+            &points,
+            self.h.as_deref(),
+            self.iter.as_deref(),
+            &self.vary,
+            &self.fmt,
+        )?;
         let coster = Coster::new(&self.cost);
         for p in &points {
             coster.check(&p.cfg)?;

@@ -2,6 +2,7 @@
 
 pub mod accum;
 pub mod answer;
+pub mod applies;
 pub mod axes;
 pub mod bound;
 pub mod cost;
