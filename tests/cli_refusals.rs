@@ -282,10 +282,10 @@ fn obj_with_an_unknown_statement_is_an_error_naming_the_line() {
         ("F 1 2 3\n", "F"),
     ] {
         let text = format!("{tri}{extra}f 1 2 3\n");
-        let e = parse(text.as_bytes(), "m.obj")
-            .err()
-            .expect(word)
-            .to_string();
+        let Err(e) = parse(text.as_bytes(), "m.obj") else {
+            panic!("{word}: accepted");
+        };
+        let e = e.to_string();
         assert!(
             e.contains(&format!("m.obj:4: unknown OBJ statement `{word}`")),
             "{e}"
