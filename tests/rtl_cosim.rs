@@ -54,10 +54,11 @@ fn every_committed_set_passes_the_generated_rtl_in_icarus() {
         let m = read_manifest(&set).unwrap();
         match v {
             None => {
-                // exact h and the non-quadratic methods have no hardware emitter: the sets the
-                // RTL cannot take, and it says why
+                // exact h has no hardware emitter: the sets the RTL cannot take, and it says why
+                // (nlerp and the recurrence are built: tests/rtl_methods.rs checks them in full)
                 let e = spanshade::rtl::texts(&datapath(&set), None).unwrap_err();
-                if m.design.method == rtl_model::config::Method::Quadratic {
+                assert_eq!(m.design.method, rtl_model::config::Method::Quadratic);
+                {
                     // exact h has no hardware; the emitter does not build the rsqrt unit yet
                     assert!(
                         matches!(
@@ -71,8 +72,6 @@ fn every_committed_set_passes_the_generated_rtl_in_icarus() {
                     if m.design.h == rtl_model::config::HMethod::Exact {
                         assert!(e.to_string().contains("cheb2"), "{e}");
                     }
-                } else {
-                    assert!(e.to_string().contains("--method"), "{e}");
                 }
             }
             Some(v) => {
@@ -86,9 +85,15 @@ fn every_committed_set_passes_the_generated_rtl_in_icarus() {
                     set.display(),
                     v.log
                 );
-                for f in [
-                    "accept", "pix0", "ovf", "r", "h", "dt", "g", "p", "q", "w0", "d",
-                ] {
+                let quadratic: &[&str] = &["r", "h", "g", "p", "q", "w0", "d"];
+                let method = m.design.method;
+                let files = ["accept", "pix0", "ovf", "dt"].into_iter().chain(
+                    quadratic
+                        .iter()
+                        .copied()
+                        .filter(|_| method == rtl_model::config::Method::Quadratic),
+                );
+                for f in files {
                     let want = format!("{f}.hex: ");
                     let line = v.log.lines().find(|l| l.starts_with(&want)).unwrap();
                     assert!(

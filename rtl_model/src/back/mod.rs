@@ -6,6 +6,7 @@
 //! caller.
 
 mod bank;
+mod method;
 mod net;
 mod readme;
 mod stage_iter;
@@ -122,24 +123,18 @@ pub enum RtlError {
          at most {RTL_MAX_LEN}"
     )]
     MaxLen(u32),
-    #[error(
-        "--method {0} has no RTL emitter (only the quadratic is emitted): \
-         `spanshade rtl` takes --method quadratic"
-    )]
-    Method(crate::config::Method),
 }
 
 /// Whether `dp` can be built: a hardware h method, every intermediate within the width limit,
 /// a dt ROM of reasonable size.
 pub fn check_buildable(dp: &Datapath) -> Result<(), RtlError> {
     let cfg = dp.config();
-    if cfg.method != crate::config::Method::Quadratic {
-        return Err(RtlError::Method(cfg.method));
-    }
-    if cfg.h == HMethod::Exact {
+    let quadratic = cfg.method == crate::config::Method::Quadratic;
+    // h is the quadratic's alone (the other methods carry it unused)
+    if quadratic && cfg.h == HMethod::Exact {
         return Err(RtlError::ExactH);
     }
-    if cfg.h.rsqrt().is_some() {
+    if quadratic && cfg.h.rsqrt().is_some() {
         return Err(RtlError::RsqrtH(cfg.h.to_string()));
     }
     if cfg.max_len > RTL_MAX_LEN {

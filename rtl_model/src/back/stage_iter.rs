@@ -3,7 +3,7 @@
 
 use super::net::Nets;
 use super::verilog::{lit, Design, Stage, AXES};
-use crate::config::{IterMethod, RegId};
+use crate::config::{IterMethod, Method, RegId};
 use crate::fixed_point::Format;
 use std::fmt::Write;
 
@@ -20,7 +20,18 @@ impl Design<'_> {
         let mut load_arm = String::new();
         let mut adv_arm = String::new();
         let (pix0_flags, adv_flags);
-        if horner {
+        if cfg.method != Method::Quadratic {
+            // nlerp's and the recurrence's pixels: back/method/
+            let m = super::method::iteration(self, &mut nets);
+            for (reg, value) in &m.load.writes {
+                writeln!(load_arm, "            {reg} <= {value};").unwrap();
+            }
+            for (reg, value) in &m.advance.writes {
+                writeln!(adv_arm, "            {reg} <= {value};").unwrap();
+            }
+            pix0_flags = m.load.flags;
+            adv_flags = m.advance.flags;
+        } else if horner {
             // one Horner datapath: on a load it sees the shadow bank and i = 0
             let mux = |nets: &mut Nets, name: &str, w: u32| {
                 nets.bits(
