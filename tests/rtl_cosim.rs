@@ -50,6 +50,7 @@ fn every_committed_set_passes_the_generated_rtl_in_icarus() {
         handles.into_iter().map(|h| h.join().unwrap()).collect()
     });
     let mut simulated = 0;
+    let mut rsqrt_sets = 0;
     for (set, v) in results {
         let m = read_manifest(&set).unwrap();
         match v {
@@ -58,19 +59,14 @@ fn every_committed_set_passes_the_generated_rtl_in_icarus() {
                 // RTL cannot take, and it says why
                 let e = spanshade::rtl::texts(&datapath(&set), None).unwrap_err();
                 if m.design.method == rtl_model::config::Method::Quadratic {
-                    // exact h has no hardware; the emitter does not build the rsqrt unit yet
-                    assert!(
-                        matches!(
-                            m.design.h,
-                            rtl_model::config::HMethod::Exact
-                                | rtl_model::config::HMethod::Rsqrt { .. }
-                        ),
+                    // exact h has no hardware
+                    assert_eq!(
+                        m.design.h,
+                        rtl_model::config::HMethod::Exact,
                         "{}",
                         set.display()
                     );
-                    if m.design.h == rtl_model::config::HMethod::Exact {
-                        assert!(e.to_string().contains("cheb2"), "{e}");
-                    }
+                    assert!(e.to_string().contains("cheb2"), "{e}");
                 } else {
                     assert!(e.to_string().contains("--method"), "{e}");
                 }
@@ -86,9 +82,17 @@ fn every_committed_set_passes_the_generated_rtl_in_icarus() {
                     set.display(),
                     v.log
                 );
-                for f in [
+                let mut files = vec![
                     "accept", "pix0", "ovf", "r", "h", "dt", "g", "p", "q", "w0", "d",
-                ] {
+                ];
+                if let Some(u) = m.design.h.rsqrt() {
+                    rsqrt_sets += 1;
+                    files.extend(["rs_x", "rs_y0", "rs_y"]);
+                    if u.iters > 0 {
+                        files.extend(["rs_y2", "rs_xy2"]);
+                    }
+                }
+                for f in files {
                     let want = format!("{f}.hex: ");
                     let line = v.log.lines().find(|l| l.starts_with(&want)).unwrap();
                     assert!(
@@ -99,7 +103,8 @@ fn every_committed_set_passes_the_generated_rtl_in_icarus() {
             }
         }
     }
-    assert!(simulated >= 5);
+    assert!(simulated >= 6);
+    assert!(rsqrt_sets >= 1, "the rsqrt unit's set is simulated");
 }
 
 #[test]

@@ -8,6 +8,7 @@
 mod bank;
 mod net;
 mod readme;
+pub mod rsqrt;
 mod stage_iter;
 mod stage_setup;
 mod testbench;
@@ -26,6 +27,8 @@ pub const TOP: &str = "spanshade_dp";
 pub const SETUP: &str = "spanshade_setup";
 /// The iteration stage's module: iteration bank, per-pixel arithmetic, the outputs.
 pub const ITER: &str = "spanshade_iter";
+/// The rsqrt unit's module (`--h rsqrt:S,I`), instantiated by the setup stage as `u_rsqrt`.
+pub const RSQRT: &str = "spanshade_rsqrt";
 /// Instance names in the top (the testbench reads the setup bank as `dut.u_setup.s_<word>`).
 pub const SETUP_INSTANCE: &str = "u_setup";
 pub const ITER_INSTANCE: &str = "u_iter";
@@ -55,8 +58,19 @@ pub struct ModuleInfo {
 
 /// The modules of `dp`'s RTL, top last: their files, names and stages (stable: area reports
 /// name them).
-pub fn layout(_dp: &Datapath) -> Vec<ModuleInfo> {
-    vec![
+pub fn layout(dp: &Datapath) -> Vec<ModuleInfo> {
+    let mut v = Vec::new();
+    if dp.config().h.rsqrt().is_some() {
+        v.push(ModuleInfo {
+            file: "spanshade_rsqrt.v",
+            name: RSQRT,
+            stage: "setup",
+            what: "the reciprocal square root unit of h (rtl_model::units::rsqrt): one clock of \
+                   it, combinational (normaliser, seed ROM, one Newton step, output shift); its \
+                   registers rs_* are the setup bank's; instantiated by the setup stage as `u_rsqrt`",
+        });
+    }
+    v.extend([
         ModuleInfo {
             file: "spanshade_setup.v",
             name: SETUP,
@@ -79,7 +93,8 @@ pub fn layout(_dp: &Datapath) -> Vec<ModuleInfo> {
             what: "the unit's ports; instantiates `spanshade_setup` (`u_setup`) and \
                    `spanshade_iter` (`u_iter`) and connects them; no logic",
         },
-    ]
+    ]);
+    v
 }
 
 /// Every module of `dp`'s RTL, top last.
@@ -103,11 +118,6 @@ pub enum RtlError {
          use a hardware method, --h cheb2, --h cheb3 or --h poly:c0,c1,..."
     )]
     ExactH,
-    #[error(
-        "h method `{0}`: the emitter does not build the rsqrt unit yet: \
-         use --h cheb2, --h cheb3 or --h poly:c0,c1,..."
-    )]
-    RsqrtH(String),
     #[error(
         "intermediate `{expr}` ({stage}) needs {width} bits, more than the RTL's limit of \
          {RTL_MAX_WIDTH}: narrow those registers or bring their binary points closer"
@@ -138,9 +148,6 @@ pub fn check_buildable(dp: &Datapath) -> Result<(), RtlError> {
     }
     if cfg.h == HMethod::Exact {
         return Err(RtlError::ExactH);
-    }
-    if cfg.h.rsqrt().is_some() {
-        return Err(RtlError::RsqrtH(cfg.h.to_string()));
     }
     if cfg.max_len > RTL_MAX_LEN {
         return Err(RtlError::MaxLen(cfg.max_len));

@@ -3,7 +3,7 @@
 //! the overflow flags of its quantizations.
 
 use super::net::{Net, Nets};
-use super::verilog::{lit, Design, Stage, AXES};
+use super::verilog::{lit, zeros, Design, Stage, AXES};
 use crate::config::{RegId, Sized};
 use crate::datapath::SetupStep;
 use std::fmt::Write;
@@ -66,6 +66,9 @@ impl Design<'_> {
                     let dtw = self.w(RegId::Dt);
                     writeln!(arm, "                s_dt <= dt_rom[{}:0];", dtw - 1).unwrap();
                     fl.push((RegId::Dt, format!("dt_rom[{dtw}]")));
+                }
+                SetupStep::H(j) if self.dp.config().h.rsqrt().is_some() => {
+                    self.rsqrt_step(&mut nets, *j, k as u64 + 1, &mut arm, &mut fl);
                 }
                 SetupStep::H(j) => {
                     let j = *j;
@@ -155,6 +158,84 @@ impl Design<'_> {
             arms: seq,
             adv: String::new(),
             flags: flags_of,
+        }
+    }
+
+    /// Step `j` of h by the rsqrt unit (`crate::units::rsqrt`), at step number `step`: j = 0
+    /// rounds x = 2 + 2r into rs_x, reads the seed; j >= 1 is Newton step j; the last (j = I)
+    /// also writes h = q_h(y·2^-j), or h's largest word (counted) outside the unit's domain.
+    fn rsqrt_step(
+        &self,
+        nets: &mut Nets,
+        j: usize,
+        step: u64,
+        arm: &mut String,
+        fl: &mut Vec<(RegId, String)>,
+    ) {
+        let u = self.rsqrt().expect("an rsqrt h");
+        if j == 0 {
+            let r = nets.view("s_r", self.f(RegId::R));
+            let two = nets.constant("two", 2, 0);
+            let r2 = Net {
+                name: r.name.clone(),
+                size: r.size.scale_pow2(1),
+            };
+            let x = nets.add("rsqx", &two, &r2, false, "2 + 2r: the rsqrt unit's x exact");
+            let qx = self.q(nets, "q_rs_x", &x, RegId::RsX);
+            // the unit reads the fresh x on this step, rs_x on its Newton steps
+            nets.bits(
+                "rsq_x",
+                self.w(RegId::RsX),
+                &format!(
+                    "(step == {}) ? {} : s_rs_x",
+                    lit(self.step_bits(), step),
+                    qx.bits
+                ),
+                "the rsqrt unit's x",
+            );
+            let mut inputs = vec![("x", "rsq_x")];
+            if u.newton() {
+                inputs.push(("y", "s_rs_y"));
+            }
+            nets.text.push_str(&u.instance("u_rsqrt", "rsq_", &inputs));
+            writeln!(arm, "                s_rs_x <= {};", qx.bits).unwrap();
+            writeln!(arm, "                s_rs_y0 <= rsq_y0;").unwrap();
+            writeln!(arm, "                s_rs_y <= rsq_ys;").unwrap();
+            if u.newton() {
+                // outside the domain the unit's registers are cleared
+                for (reg, fmt) in [("s_rs_y2", RegId::RsY2), ("s_rs_xy2", RegId::RsXy2)] {
+                    writeln!(
+                        arm,
+                        "                {reg} <= rsq_ok ? {reg} : {};",
+                        zeros(self.w(fmt))
+                    )
+                    .unwrap();
+                }
+            }
+            fl.push((RegId::RsX, format!("{} | ~rsq_ok", qx.ovf)));
+            fl.push((RegId::RsY0, "rsq_o_y0".into()));
+            fl.push((RegId::RsY, "rsq_o_ys".into()));
+        } else {
+            writeln!(arm, "                s_rs_y2 <= rsq_y2;").unwrap();
+            writeln!(arm, "                s_rs_xy2 <= rsq_xy2;").unwrap();
+            writeln!(arm, "                s_rs_y <= rsq_yn;").unwrap();
+            fl.push((RegId::RsY2, "rsq_o_y2".into()));
+            fl.push((RegId::RsXy2, "rsq_o_xy2".into()));
+            fl.push((RegId::RsY, "rsq_o_yn".into()));
+        }
+        if j == u.spec.iters as usize {
+            let yo = nets.view("rsq_yo", u.output_format());
+            let qh = self.q(nets, "q_h_rsq", &yo, RegId::H);
+            let h = self.f(RegId::H);
+            writeln!(
+                arm,
+                "                s_h <= rsq_ok ? {} : {}'h{};  // +inf: h's largest word",
+                qh.bits,
+                h.width(),
+                h.hex(h.max_raw())
+            )
+            .unwrap();
+            fl.push((RegId::H, format!("~rsq_ok | {}", qh.ovf)));
         }
     }
 }

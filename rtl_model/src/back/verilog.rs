@@ -13,11 +13,13 @@
 //! `load` (iteration to setup), `bank_full`, `setup_busy` (setup to iteration).
 
 use super::bank;
+use super::rsqrt::{Rounds, RsqrtRtl};
 use super::net::{vrange, Net, Nets, Quantized};
 use super::{check_buildable, Module, RtlError, TOP};
 use crate::config::registers::{rtl_bank, Bank, Port, Role};
 use crate::config::{RegId, Register, NREG};
 use crate::fixed_point::{reciprocal_raw, Format, OverflowMode, Rounding};
+use crate::units::RsqrtUnit;
 use crate::Datapath;
 use std::fmt::Write;
 
@@ -126,6 +128,33 @@ impl<'a> Design<'a> {
         d
     }
 
+    /// The rsqrt unit of an `rsqrt:S,I` h, with this design's (possibly mutated) formats and
+    /// modes; its seed ROM is the model's ([`crate::units::RsqrtUnit`]) for those formats.
+    pub(super) fn rsqrt(&self) -> Option<RsqrtRtl> {
+        let spec = self.dp.config().h.rsqrt()?;
+        let mut formats = self.dp.config().formats.clone();
+        for r in RegId::ALL {
+            formats.set(r, self.f(r));
+        }
+        let y0 = RegId::RsY0.index();
+        let unit = RsqrtUnit::new(spec, &formats, self.rnd[y0], self.ovf[y0]);
+        let rounds = |r: RegId| Rounds {
+            format: self.f(r),
+            rounding: self.rnd[r.index()],
+            overflow: self.ovf[r.index()],
+        };
+        Some(RsqrtRtl {
+            name: super::RSQRT,
+            spec,
+            x: self.f(RegId::RsX),
+            y0: self.f(RegId::RsY0),
+            y: rounds(RegId::RsY),
+            y2: rounds(RegId::RsY2),
+            xy2: rounds(RegId::RsXy2),
+            rom: unit.rom().to_vec(),
+        })
+    }
+
     pub(super) fn f(&self, r: RegId) -> Format {
         self.fmt[r.index()]
     }
@@ -174,11 +203,16 @@ impl<'a> Design<'a> {
                 text,
             }
         };
-        vec![
+        let mut v = Vec::new();
+        if let Some(u) = self.rsqrt() {
+            v.push(module(u.name, u.module()));
+        }
+        v.extend([
             module(super::SETUP, self.setup_module(&setup, &setup_regs, &bank)),
             module(super::ITER, self.iter_module(&body, &bank)),
             module(TOP, self.top_module(&bank)),
-        ]
+        ]);
+        v
     }
 
     fn header(&self, v: &mut String, module: &str, what: &str) {
