@@ -1,5 +1,5 @@
 //! The mutation check: small faults in the generated RTL (one rounding mode, one register a bit
-//! narrower, one cycle of latency, saturate and wrap swapped) each make the testbench FAIL, in
+//! narrower, one cycle of latency, saturate and wrap swapped; also inside the rsqrt unit) each make the testbench FAIL, in
 //! the file that pins them. The vectors pin what they claim.
 
 mod common;
@@ -61,6 +61,10 @@ fn every_mutation_fails_the_testbench() {
         ("narrow_wrap", Mutation::Overflow(RegId::N), "n.hex"),
         ("trunc_cheb3", Mutation::Rounding(RegId::H), "h.hex"),
         ("horner_cheb2", Mutation::Rounding(RegId::A), "n.hex"),
+        // the rsqrt unit's module: a Newton rounding, a narrower seed ROM
+        ("rsqrt_s6i2", Mutation::Rounding(RegId::RsY2), "rs_y2.hex"),
+        ("rsqrt_s6i2", Mutation::Narrower(RegId::RsY0), "rs_y0.hex"),
+        ("rsqrt_s6i2", Mutation::Rounding(RegId::RsY), "rs_y.hex"),
     ];
     std::thread::scope(|s| {
         let hs: Vec<_> = cases

@@ -101,9 +101,14 @@ fn design(rng: &mut Prng) -> Datapath {
                 formats.set(r, nf);
             }
         }
-        let h = match int(rng, 0, 2) {
+        let h = match int(rng, 0, 3) {
             0 => HMethod::Cheb2,
             1 => HMethod::Cheb3,
+            // the rsqrt unit's module, any size the parser takes
+            2 => HMethod::Rsqrt {
+                seed_bits: int(rng, 2, 12) as u32,
+                iters: int(rng, 0, 4) as u32,
+            },
             _ => HMethod::Poly(
                 (0..int(rng, 2, 4))
                     .map(|_| rng.f64_below(-1.2, 1.2))
@@ -182,6 +187,11 @@ fn random_design_points_pass_their_own_golden_sets_in_icarus() {
     let failures = failures.into_inner().unwrap();
     assert!(failures.is_empty(), "{}", failures.join("\n\n"));
     // the draw reaches the overflow logic, not only the clean path
+    let rsqrt = points
+        .iter()
+        .filter(|(dp, _)| dp.config().h.rsqrt().is_some())
+        .count();
+    spanshade::output::stdout::note(&format!("{rsqrt} points have the rsqrt unit"));
     let o = overflowed.into_inner();
     spanshade::output::stdout::note(&format!(
         "{o} of {} points overflowed some register",
