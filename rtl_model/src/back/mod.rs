@@ -27,8 +27,10 @@ pub const TOP: &str = "spanshade_dp";
 pub const SETUP: &str = "spanshade_setup";
 /// The iteration stage's module: iteration bank, per-pixel arithmetic, the outputs.
 pub const ITER: &str = "spanshade_iter";
-/// The rsqrt unit's module (`--h rsqrt:S,I`), instantiated by the setup stage as `u_rsqrt`.
+/// The rsqrt unit's module (`--h rsqrt:S,I`), instantiated in the top as `u_rsqrt` beside the
+/// setup stage it serves.
 pub const RSQRT: &str = "spanshade_rsqrt";
+pub const RSQRT_INSTANCE: &str = "u_rsqrt";
 /// Instance names in the top (the testbench reads the setup bank as `dut.u_setup.s_<word>`).
 pub const SETUP_INSTANCE: &str = "u_setup";
 pub const ITER_INSTANCE: &str = "u_iter";
@@ -67,7 +69,8 @@ pub fn layout(dp: &Datapath) -> Vec<ModuleInfo> {
             stage: "setup",
             what: "the reciprocal square root unit of h (rtl_model::units::rsqrt): one clock of \
                    it, combinational (normaliser, seed ROM, one Newton step, output shift); its \
-                   registers rs_* are the setup bank's; instantiated by the setup stage as `u_rsqrt`",
+                   registers rs_* are the setup bank's; instantiated in the top as `u_rsqrt`, wired to \
+                   the setup stage's `rsq_*` ports",
         });
     }
     v.extend([
@@ -90,8 +93,9 @@ pub fn layout(dp: &Datapath) -> Vec<ModuleInfo> {
             file: "spanshade_dp.v",
             name: TOP,
             stage: "top",
-            what: "the unit's ports; instantiates `spanshade_setup` (`u_setup`) and \
-                   `spanshade_iter` (`u_iter`) and connects them; no logic",
+            what: "the unit's ports; instantiates `spanshade_setup` (`u_setup`), \
+                   `spanshade_iter` (`u_iter`) and any unit module (`u_rsqrt`) and connects \
+                   them; no logic",
         },
     ]);
     v

@@ -182,9 +182,10 @@ impl Design<'_> {
             };
             let x = nets.add("rsqx", &two, &r2, false, "2 + 2r: the rsqrt unit's x exact");
             let qx = self.q(nets, "q_rs_x", &x, RegId::RsX);
-            // the unit reads the fresh x on this step, rs_x on its Newton steps
+            // the unit (a sibling module: see Design::rsqrt_ports) reads the fresh x on this
+            // step, rs_x on its Newton steps
             nets.bits(
-                "rsq_x",
+                "rsq_xin",
                 self.w(RegId::RsX),
                 &format!(
                     "(step == {}) ? {} : s_rs_x",
@@ -193,11 +194,6 @@ impl Design<'_> {
                 ),
                 "the rsqrt unit's x",
             );
-            let mut inputs = vec![("x", "rsq_x")];
-            if u.newton() {
-                inputs.push(("y", "s_rs_y"));
-            }
-            nets.text.push_str(&u.instance("u_rsqrt", "rsq_", &inputs));
             writeln!(arm, "                s_rs_x <= {};", qx.bits).unwrap();
             writeln!(arm, "                s_rs_y0 <= rsq_y0;").unwrap();
             writeln!(arm, "                s_rs_y <= rsq_ys;").unwrap();

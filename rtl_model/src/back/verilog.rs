@@ -389,6 +389,24 @@ impl<'a> Design<'a> {
         }
     }
 
+    /// The setup stage's ports to its rsqrt unit (output?, port, width): `rsq_x` (and `rsq_y`
+    /// with a Newton step) out, every output of the unit in as `rsq_<port>`. The unit is a
+    /// sibling of the stages under the top, not nested in the setup stage: one level of
+    /// hierarchy (Yosys 0.23's `stat -json` prints a stray text line for a nested one).
+    fn rsqrt_ports(u: &RsqrtRtl) -> Vec<(bool, String, u32)> {
+        let mut v: Vec<(bool, String, u32)> = u
+            .inputs()
+            .iter()
+            .map(|(p, w)| (true, format!("rsq_{p}"), *w))
+            .collect();
+        v.extend(
+            u.outputs()
+                .iter()
+                .map(|(p, w)| (false, format!("rsq_{p}"), *w)),
+        );
+        v
+    }
+
     /// `spanshade_setup`: the input latch, the step counter, the setup bank (= shadow bank)
     /// and its arithmetic. `bank`: the words the iteration stage reads, driven as `bank_<word>`.
     fn setup_module(&self, st: &Stage, regs: &[(String, u32)], bank: &[(String, u32)]) -> String {
@@ -399,6 +417,12 @@ impl<'a> Design<'a> {
         ports.push(Self::port("output", 1, "setup_busy"));
         for (name, w) in bank {
             ports.push(Self::port("output", *w, &bank::port_name(name)));
+        }
+        let rsqrt = self.rsqrt();
+        if let Some(u) = &rsqrt {
+            for (dir, p, w) in Self::rsqrt_ports(u) {
+                ports.push(Self::port(if dir { "output" } else { "input " }, w, &p));
+            }
         }
         let mut v = String::new();
         Self::declare_registers(
@@ -436,6 +460,12 @@ impl<'a> Design<'a> {
         )
         .unwrap();
         v.push_str(&st.nets.text);
+        if let Some(u) = &rsqrt {
+            writeln!(v, "    assign rsq_x = rsq_xin;").unwrap();
+            if u.newton() {
+                writeln!(v, "    assign rsq_y = s_rs_y;").unwrap();
+            }
+        }
         Self::flag_wires(&mut v, &st.flags);
         writeln!(
             v,
@@ -585,6 +615,23 @@ impl<'a> Design<'a> {
         for ((_, w), p) in bank.iter().zip(&bank_ports) {
             writeln!(v, "    {} {p};", vrange("wire", *w)).unwrap();
         }
+        let rsqrt = self.rsqrt();
+        let mut rsq_names: Vec<String> = Vec::new();
+        if let Some(u) = &rsqrt {
+            writeln!(
+                v,
+                "\n    // ---- the setup stage's rsqrt unit (rtl_model::units::rsqrt)"
+            )
+            .unwrap();
+            let mut inputs = Vec::new();
+            for (p, w) in u.inputs() {
+                writeln!(v, "    {} rsq_{p};", vrange("wire", w)).unwrap();
+                inputs.push((p, format!("rsq_{p}")));
+            }
+            let inputs: Vec<(&str, &str)> = inputs.iter().map(|(p, n)| (*p, n.as_str())).collect();
+            v.push_str(&u.instance(super::RSQRT_INSTANCE, "rsq_", &inputs));
+            rsq_names = Self::rsqrt_ports(u).into_iter().map(|(_, p, _)| p).collect();
+        }
         let conn = |names: &[String]| -> String {
             names
                 .iter()
@@ -608,6 +655,7 @@ impl<'a> Design<'a> {
         s.extend(input_ports);
         s.extend(["len", "load", "bank_full", "setup_busy"].map(String::from));
         s.extend(bank_ports.iter().cloned());
+        s.extend(rsq_names);
         let mut i: Vec<String> = ["clk", "rst", "bank_full", "setup_busy", "load"]
             .map(String::from)
             .to_vec();
