@@ -191,8 +191,26 @@ fn rsqrt_units_of_other_sizes_pass_their_generated_golden_sets() {
         return;
     }
     let points: [&[&str]; 3] = [
-        &["--h", "rsqrt:2,0", "--frac", "10", "--rounding", "trunc", "--overflow", "wrap"],
-        &["--h", "rsqrt:8,3", "--frac", "16", "--iter", "horner", "--rounding", "even"],
+        &[
+            "--h",
+            "rsqrt:2,0",
+            "--frac",
+            "10",
+            "--rounding",
+            "trunc",
+            "--overflow",
+            "wrap",
+        ],
+        &[
+            "--h",
+            "rsqrt:8,3",
+            "--frac",
+            "16",
+            "--iter",
+            "horner",
+            "--rounding",
+            "even",
+        ],
         &["--h", "rsqrt:12,1", "--frac", "7"],
     ];
     std::thread::scope(|s| {

@@ -56,7 +56,11 @@ Dl = "s25f22"
 N1 = "s32f30"
 L = "s24f22"
 Rn = "s32f30"
-m = "u23f22"
+ny_x = "u23f22"
+ny_y0 = "u23f22"
+ny_y2 = "u23f22"
+ny_xy2 = "u24f22"
+ny_y = "u23f22"
 ny = "u25f22"
 "#,
 ];
@@ -120,6 +124,7 @@ fn design(rng: &mut Prng) -> Datapath {
             h,
             iter: pick(rng, &IterMethod::ALL),
             method: Default::default(),
+            rsqrt: None,
             rounding: pick(rng, &Rounding::ALL),
             overflow: pick(rng, &OverflowMode::ALL),
             formats,

@@ -62,12 +62,13 @@ pub struct ModuleInfo {
 /// name them).
 pub fn layout(dp: &Datapath) -> Vec<ModuleInfo> {
     let mut v = Vec::new();
-    if dp.config().h.rsqrt().is_some() {
+    if dp.config().setup_rsqrt().is_some() {
         v.push(ModuleInfo {
             file: "spanshade_rsqrt.v",
             name: RSQRT,
             stage: "setup",
-            what: "the reciprocal square root unit of h (rtl_model::units::rsqrt): one clock of \
+            what: "the setup stage's reciprocal square root unit (rtl_model::units::rsqrt; h of \
+                   rsqrt:S,I): one clock of \
                    it, combinational (normaliser, seed ROM, one Newton step, output shift); its \
                    registers rs_* are the setup bank's; instantiated in the top as `u_rsqrt`, wired to \
                    the setup stage's `rsq_*` ports",

@@ -17,6 +17,7 @@
 use super::net::{vrange, Net, Nets};
 use crate::config::{RegId, Sized};
 use crate::fixed_point::{Format, OverflowMode, Rounding};
+use crate::units::rsqrt::RsqrtRows;
 use crate::units::Rsqrt;
 use std::fmt::Write;
 
@@ -34,6 +35,9 @@ pub struct RsqrtRtl {
     /// Its Verilog module name (and file stem).
     pub name: &'static str,
     pub spec: Rsqrt,
+    /// The register-table rows it rounds into and counts overflows against
+    /// (`RsqrtRows::SETUP`: rs_*; `RsqrtRows::PIXEL`: ny_*).
+    pub rows: RsqrtRows,
     /// rs_x's format (the word `x` the caller rounded).
     pub x: Format,
     /// rs_y0's format (the ROM's words).
@@ -45,15 +49,6 @@ pub struct RsqrtRtl {
     /// overflowed (`crate::units::RsqrtUnit::rom`).
     pub rom: Vec<(i128, bool)>,
 }
-
-/// The registers of the unit that the flags of [`RsqrtRtl::flags`] count against.
-pub const FLAGS: [(&str, RegId); 5] = [
-    ("o_y0", RegId::RsY0),
-    ("o_ys", RegId::RsY),
-    ("o_y2", RegId::RsY2),
-    ("o_xy2", RegId::RsXy2),
-    ("o_yn", RegId::RsY),
-];
 
 impl RsqrtRtl {
     /// j's range over every positive word of rs_x: `floor((p − F)/2)` for p in 0 ..= W − 1.
@@ -67,12 +62,8 @@ impl RsqrtRtl {
     pub fn output_format(&self) -> Format {
         let (lo, hi) = self.j_range();
         let y = self.y.format;
-        Format::new(
-            y.is_signed(),
-            y.width() + (hi - lo) as u32,
-            y.frac() + hi,
-        )
-        .expect("a shifted rs_y is a format")
+        Format::new(y.is_signed(), y.width() + (hi - lo) as u32, y.frac() + hi)
+            .expect("a shifted rs_y is a format")
     }
 
     /// Whether the module has the Newton step's ports (I >= 1).
@@ -99,13 +90,14 @@ impl RsqrtRtl {
         v
     }
 
-    /// The overflow flags it has: (port, register).
+    /// The overflow flags it has: (port, the row it counts against).
     pub fn flags(&self) -> Vec<(&'static str, RegId)> {
-        FLAGS
-            .iter()
-            .copied()
-            .filter(|(f, _)| self.newton() || !matches!(*f, "o_y2" | "o_xy2" | "o_yn"))
-            .collect()
+        let r = self.rows;
+        let mut v = vec![("o_y0", r.y0), ("o_ys", r.y)];
+        if self.newton() {
+            v.extend([("o_y2", r.y2), ("o_xy2", r.xy2), ("o_yn", r.y)]);
+        }
+        v
     }
 
     /// (port, width) of its inputs: `x`, and `y` with a Newton step.
@@ -162,7 +154,11 @@ impl RsqrtRtl {
         };
         n.bits("ok_w", 1, &ok, "x > 0: the unit's domain");
         // normaliser: the leading one at p gives sh = W − 1 − F − 2j and osh = j_max − j
-        let top = if x.is_signed() { w as i32 - 2 } else { w as i32 - 1 };
+        let top = if x.is_signed() {
+            w as i32 - 2
+        } else {
+            w as i32 - 1
+        };
         let shb = super::verilog::bits_for(w);
         let ob = super::verilog::bits_for((jhi - jlo) as u32);
         let mut f = String::new();

@@ -13,8 +13,8 @@
 //! `load` (iteration to setup), `bank_full`, `setup_busy` (setup to iteration).
 
 use super::bank;
-use super::rsqrt::{Rounds, RsqrtRtl};
 use super::net::{vrange, Net, Nets, Quantized};
+use super::rsqrt::{Rounds, RsqrtRtl};
 use super::{check_buildable, Module, RtlError, TOP};
 use crate::config::registers::{rtl_bank, Bank, Port, Role};
 use crate::config::{RegId, Register, NREG};
@@ -131,7 +131,7 @@ impl<'a> Design<'a> {
     /// The rsqrt unit of an `rsqrt:S,I` h, with this design's (possibly mutated) formats and
     /// modes; its seed ROM is the model's ([`crate::units::RsqrtUnit`]) for those formats.
     pub(super) fn rsqrt(&self) -> Option<RsqrtRtl> {
-        let spec = self.dp.config().h.rsqrt()?;
+        let spec = self.dp.config().setup_rsqrt()?;
         let mut formats = self.dp.config().formats.clone();
         for r in RegId::ALL {
             formats.set(r, self.f(r));
@@ -146,6 +146,7 @@ impl<'a> Design<'a> {
         Some(RsqrtRtl {
             name: super::RSQRT,
             spec,
+            rows: crate::units::rsqrt::RsqrtRows::SETUP,
             x: self.f(RegId::RsX),
             y0: self.f(RegId::RsY0),
             y: rounds(RegId::RsY),
@@ -630,7 +631,10 @@ impl<'a> Design<'a> {
             }
             let inputs: Vec<(&str, &str)> = inputs.iter().map(|(p, n)| (*p, n.as_str())).collect();
             v.push_str(&u.instance(super::RSQRT_INSTANCE, "rsq_", &inputs));
-            rsq_names = Self::rsqrt_ports(u).into_iter().map(|(_, p, _)| p).collect();
+            rsq_names = Self::rsqrt_ports(u)
+                .into_iter()
+                .map(|(_, p, _)| p)
+                .collect();
         }
         let conn = |names: &[String]| -> String {
             names
