@@ -132,7 +132,7 @@ impl<'a> Design<'a> {
     /// modes; its seed ROM is the model's ([`crate::units::RsqrtUnit`]) for those formats.
     pub(super) fn rsqrt(&self) -> Option<RsqrtRtl> {
         let spec = self.dp.config().setup_rsqrt()?;
-        let mut formats = self.dp.config().formats.clone();
+        let mut formats = self.dp.config().formats;
         for r in RegId::ALL {
             formats.set(r, self.f(r));
         }
