@@ -168,22 +168,6 @@ fn a_methods_design_point_round_trips_through_toml() {
     assert_ne!(stdout(&a), stdout(&c), "5,1 is not the default unit");
 }
 
-#[test]
-fn rtl_refuses_the_methods_it_does_not_emit() {
-    let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("rtl");
-    for m in ["nlerp", "recurrence"] {
-        let o = spanshade(&["rtl", "--out", out.to_str().unwrap(), "--method", m]);
-        assert!(!o.status.success());
-        let e = stderr(&o);
-        assert!(
-            e.contains(&format!("--method {m} has no RTL emitter")),
-            "{e}"
-        );
-        assert!(!out.exists(), "nothing written");
-    }
-}
-
 /// `--rsqrt S,I` sweeps the unit of nlerp and the recurrence: a column of its own, fewer
 /// Newton steps cost less and err more.
 #[test]

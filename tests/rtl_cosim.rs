@@ -55,21 +55,17 @@ fn every_committed_set_passes_the_generated_rtl_in_icarus() {
         let m = read_manifest(&set).unwrap();
         match v {
             None => {
-                // exact h and the non-quadratic methods have no hardware emitter: the sets the
-                // RTL cannot take, and it says why
+                // exact h has no hardware emitter: the sets the RTL cannot take, and it says why
+                // (nlerp and the recurrence are built: tests/rtl_methods.rs checks them in full)
                 let e = spanshade::rtl::texts(&datapath(&set), None).unwrap_err();
-                if m.design.method == rtl_model::config::Method::Quadratic {
-                    // exact h has no hardware
-                    assert_eq!(
-                        m.design.h,
-                        rtl_model::config::HMethod::Exact,
-                        "{}",
-                        set.display()
-                    );
-                    assert!(e.to_string().contains("cheb2"), "{e}");
-                } else {
-                    assert!(e.to_string().contains("--method"), "{e}");
-                }
+                assert_eq!(m.design.method, rtl_model::config::Method::Quadratic);
+                assert_eq!(
+                    m.design.h,
+                    rtl_model::config::HMethod::Exact,
+                    "{}",
+                    set.display()
+                );
+                assert!(e.to_string().contains("cheb2"), "{e}");
             }
             Some(v) => {
                 simulated += 1;
@@ -82,10 +78,13 @@ fn every_committed_set_passes_the_generated_rtl_in_icarus() {
                     set.display(),
                     v.log
                 );
-                let mut files = vec![
-                    "accept", "pix0", "ovf", "r", "h", "dt", "g", "p", "q", "w0", "d",
-                ];
-                if let Some(u) = m.design.h.rsqrt() {
+                let quadratic = m.design.method == rtl_model::config::Method::Quadratic;
+                let mut files = vec!["accept", "pix0", "ovf", "dt"];
+                if quadratic {
+                    files.extend(["r", "h", "g", "p", "q", "w0", "d"]);
+                }
+                // the quadratic's rsqrt h (the recurrence's setup unit: tests/rtl_methods.rs)
+                if let (true, Some(u)) = (quadratic, m.design.h.rsqrt()) {
                     rsqrt_sets += 1;
                     files.extend(["rs_x", "rs_y0", "rs_y"]);
                     if u.iters > 0 {

@@ -6,6 +6,7 @@
 //! caller.
 
 mod bank;
+mod method;
 mod net;
 mod readme;
 pub mod rsqrt;
@@ -62,7 +63,7 @@ pub struct ModuleInfo {
 /// name them).
 pub fn layout(dp: &Datapath) -> Vec<ModuleInfo> {
     let mut v = Vec::new();
-    if dp.config().setup_rsqrt().is_some() {
+    if rsqrt_h(dp.config()).is_some() {
         v.push(ModuleInfo {
             file: "spanshade_rsqrt.v",
             name: RSQRT,
@@ -102,6 +103,15 @@ pub fn layout(dp: &Datapath) -> Vec<ModuleInfo> {
     v
 }
 
+/// The quadratic's rsqrt h, which the `spanshade_rsqrt` module builds (the recurrence's setup
+/// unit is its own emitter's, `back/method/rsqrt.rs`).
+pub(crate) fn rsqrt_h(cfg: &crate::DatapathConfig) -> Option<crate::units::Rsqrt> {
+    match cfg.method {
+        crate::config::Method::Quadratic => cfg.h.rsqrt(),
+        _ => None,
+    }
+}
+
 /// Every module of `dp`'s RTL, top last.
 pub fn modules(dp: &Datapath) -> Result<Vec<Module>, RtlError> {
     verilog::stage_modules(dp, None)
@@ -137,21 +147,15 @@ pub enum RtlError {
          at most {RTL_MAX_LEN}"
     )]
     MaxLen(u32),
-    #[error(
-        "--method {0} has no RTL emitter (only the quadratic is emitted): \
-         `spanshade rtl` takes --method quadratic"
-    )]
-    Method(crate::config::Method),
 }
 
 /// Whether `dp` can be built: a hardware h method, every intermediate within the width limit,
 /// a dt ROM of reasonable size.
 pub fn check_buildable(dp: &Datapath) -> Result<(), RtlError> {
     let cfg = dp.config();
-    if cfg.method != crate::config::Method::Quadratic {
-        return Err(RtlError::Method(cfg.method));
-    }
-    if cfg.h == HMethod::Exact {
+    let quadratic = cfg.method == crate::config::Method::Quadratic;
+    // h is the quadratic's alone (the other methods carry it unused)
+    if quadratic && cfg.h == HMethod::Exact {
         return Err(RtlError::ExactH);
     }
     if cfg.max_len > RTL_MAX_LEN {

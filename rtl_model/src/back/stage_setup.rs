@@ -67,7 +67,7 @@ impl Design<'_> {
                     writeln!(arm, "                s_dt <= dt_rom[{}:0];", dtw - 1).unwrap();
                     fl.push((RegId::Dt, format!("dt_rom[{dtw}]")));
                 }
-                SetupStep::H(j) if self.dp.config().h.rsqrt().is_some() => {
+                SetupStep::H(j) if super::rsqrt_h(self.dp.config()).is_some() => {
                     self.rsqrt_step(&mut nets, *j, k as u64 + 1, &mut arm, &mut fl);
                 }
                 SetupStep::H(j) => {
@@ -140,7 +140,14 @@ impl Design<'_> {
                         fl.push((RegId::D, qd.ovf));
                     }
                 }
-                other => unreachable!("check_buildable refuses non-quadratic steps ({other:?})"),
+                other => {
+                    // nlerp's and the recurrence's steps: back/method/
+                    let m = super::method::setup_step(self, &mut nets, k, *other);
+                    for (reg, value) in m.writes {
+                        writeln!(arm, "                {reg} <= {value};").unwrap();
+                    }
+                    fl = m.flags;
+                }
             }
             let fname = format!("f_step{}", k + 1);
             writeln!(
