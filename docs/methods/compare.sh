@@ -6,8 +6,8 @@
 # docs/img/methods_30.png and methods_90.png, and keeps every measured point in
 # $OUT/compare_30.json and compare_90.json (OUT defaults to a temporary folder).
 # Usage (from the repository root): docs/methods/compare.sh [path/to/spanshade]
-# It takes about 15 minutes of CPU (most of it the optimizer: 2 cores, -j 2); QUICK=1 skips the
-# optimizer (uniform designs only, under a minute).
+# The optimizer takes minutes per method and level (the recurrence's about 5 minutes of wall time
+# per level on a loaded 2-core machine); QUICK=1 skips it (uniform designs only, about 30 s).
 set -eu
 S=${1:-spanshade}
 OUT=${OUT:-$(mktemp -d)}
