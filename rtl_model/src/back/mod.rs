@@ -9,6 +9,7 @@ mod bank;
 mod method;
 mod net;
 mod readme;
+pub mod rsqrt;
 mod stage_iter;
 mod stage_setup;
 mod testbench;
@@ -27,6 +28,10 @@ pub const TOP: &str = "spanshade_dp";
 pub const SETUP: &str = "spanshade_setup";
 /// The iteration stage's module: iteration bank, per-pixel arithmetic, the outputs.
 pub const ITER: &str = "spanshade_iter";
+/// The rsqrt unit's module (`--h rsqrt:S,I`), instantiated in the top as `u_rsqrt` beside the
+/// setup stage it serves.
+pub const RSQRT: &str = "spanshade_rsqrt";
+pub const RSQRT_INSTANCE: &str = "u_rsqrt";
 /// Instance names in the top (the testbench reads the setup bank as `dut.u_setup.s_<word>`).
 pub const SETUP_INSTANCE: &str = "u_setup";
 pub const ITER_INSTANCE: &str = "u_iter";
@@ -56,8 +61,21 @@ pub struct ModuleInfo {
 
 /// The modules of `dp`'s RTL, top last: their files, names and stages (stable: area reports
 /// name them).
-pub fn layout(_dp: &Datapath) -> Vec<ModuleInfo> {
-    vec![
+pub fn layout(dp: &Datapath) -> Vec<ModuleInfo> {
+    let mut v = Vec::new();
+    if rsqrt_h(dp.config()).is_some() {
+        v.push(ModuleInfo {
+            file: "spanshade_rsqrt.v",
+            name: RSQRT,
+            stage: "setup",
+            what: "the setup stage's reciprocal square root unit (rtl_model::units::rsqrt; h of \
+                   rsqrt:S,I): one clock of \
+                   it, combinational (normaliser, seed ROM, one Newton step, output shift); its \
+                   registers rs_* are the setup bank's; instantiated in the top as `u_rsqrt`, wired to \
+                   the setup stage's `rsq_*` ports",
+        });
+    }
+    v.extend([
         ModuleInfo {
             file: "spanshade_setup.v",
             name: SETUP,
@@ -77,10 +95,21 @@ pub fn layout(_dp: &Datapath) -> Vec<ModuleInfo> {
             file: "spanshade_dp.v",
             name: TOP,
             stage: "top",
-            what: "the unit's ports; instantiates `spanshade_setup` (`u_setup`) and \
-                   `spanshade_iter` (`u_iter`) and connects them; no logic",
+            what: "the unit's ports; instantiates `spanshade_setup` (`u_setup`), \
+                   `spanshade_iter` (`u_iter`) and any unit module (`u_rsqrt`) and connects \
+                   them; no logic",
         },
-    ]
+    ]);
+    v
+}
+
+/// The quadratic's rsqrt h, which the `spanshade_rsqrt` module builds (the recurrence's setup
+/// unit is its own emitter's, `back/method/rsqrt.rs`).
+pub(crate) fn rsqrt_h(cfg: &crate::DatapathConfig) -> Option<crate::units::Rsqrt> {
+    match cfg.method {
+        crate::config::Method::Quadratic => cfg.h.rsqrt(),
+        _ => None,
+    }
 }
 
 /// Every module of `dp`'s RTL, top last.
@@ -105,11 +134,6 @@ pub enum RtlError {
     )]
     ExactH,
     #[error(
-        "h method `{0}`: the emitter does not build the rsqrt unit yet: \
-         use --h cheb2, --h cheb3 or --h poly:c0,c1,..."
-    )]
-    RsqrtH(String),
-    #[error(
         "intermediate `{expr}` ({stage}) needs {width} bits, more than the RTL's limit of \
          {RTL_MAX_WIDTH}: narrow those registers or bring their binary points closer"
     )]
@@ -133,9 +157,6 @@ pub fn check_buildable(dp: &Datapath) -> Result<(), RtlError> {
     // h is the quadratic's alone (the other methods carry it unused)
     if quadratic && cfg.h == HMethod::Exact {
         return Err(RtlError::ExactH);
-    }
-    if quadratic && cfg.h.rsqrt().is_some() {
-        return Err(RtlError::RsqrtH(cfg.h.to_string()));
     }
     if cfg.max_len > RTL_MAX_LEN {
         return Err(RtlError::MaxLen(cfg.max_len));
@@ -172,6 +193,8 @@ mod tests {
             ("cheb2", "fdiff"),
             ("cheb3", "horner"),
             ("poly:0.7,-0.3", "fdiff"),
+            ("rsqrt:6,2", "fdiff"),
+            ("rsqrt:3,0", "horner"),
         ] {
             let cfg = DatapathConfig {
                 h: h.parse().unwrap(),
@@ -183,6 +206,11 @@ mod tests {
             let table = intermediates(&cfg);
             assert!(table.len() >= 14);
             for i in table {
+                if i.key == "rsqo" {
+                    // the output shifter: the table sizes it by its input word (rs_y, a
+                    // variable binary point); the RTL holds the shifted word at a fixed one
+                    continue;
+                }
                 let decl = |n: &str| format!("wire signed [{}:0] {n} = ", i.size.width - 1);
                 let found = v.contains(&decl(&i.key)) || v.contains(&decl(&format!("{}_x", i.key)));
                 assert!(
