@@ -100,7 +100,8 @@ pub struct SweepArgs {
     /// a job array: combine the N outputs (csv or json) with `spanshade merge`.
     #[arg(long, value_name = "K/N")]
     pub shard: Option<String>,
-    /// Spans per chunk of the streamed workload (a multiple of 32; results do not depend on it).
+    /// Spans per chunk of the streamed workload (rounded up to a multiple of 32; results do not
+    /// depend on it).
     #[arg(long, value_name = "N", hide = true)]
     pub chunk_spans: Option<usize>,
     /// Design points per pass over the workload (results do not depend on it).
@@ -125,6 +126,7 @@ pub struct SweepPlan {
 impl SweepArgs {
     pub fn plan(&self) -> anyhow::Result<SweepPlan> {
         self.workload.validate()?;
+        crate::design::check_fmt_repeats(&self.fmt)?;
         let mut base = match &self.config {
             Some(p) => load_config(p)?,
             None => DatapathConfig::default(),
@@ -216,6 +218,13 @@ impl SweepArgs {
             bail!("--shard: give --format csv or --format json (what `spanshade merge` reads)");
         }
         let mut points = axes.points(&base, &self.fmt)?;
+        crate::sweep::applies::check(
+            &points,
+            self.h.as_deref(),
+            self.iter.as_deref(),
+            &self.vary,
+            &self.fmt,
+        )?;
         if self.rsqrt.is_some() && points.iter().all(|p| p.cfg.method == Method::Quadratic) {
             bail!(
                 "--rsqrt: the rsqrt unit is nlerp's and the recurrence's, and the sweep has no \
