@@ -127,7 +127,7 @@ pub use cycle::{
     next_state, CycleView, Inputs, NoObserver, Observer, Outputs, Simulator, StreamSummary,
 };
 pub use overflow::SpanOverflow;
-pub use recurrence::{cordic_iters, MAX_CORDIC_ITERS};
+pub use recurrence::{cordic_iters, Cordic, MAX_CORDIC_ITERS};
 pub use regs::{IterRegs, RecSetup, Regs, SetupRegs};
 pub use span::{SpanError, SpanInput, Vec3Raw};
 
@@ -302,6 +302,11 @@ impl Datapath {
 
     pub fn config(&self) -> &DatapathConfig {
         &self.cfg
+    }
+
+    /// The recurrence's CORDIC constants (all empty for the other methods).
+    pub fn cordic(&self) -> &Cordic {
+        &self.cordic
     }
 
     pub fn format(&self, r: RegId) -> Format {

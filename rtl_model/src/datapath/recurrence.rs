@@ -59,10 +59,11 @@ use crate::units::RsqrtRegs;
 /// The most CORDIC iterations (keeps the setup's step counter in 8 bits).
 pub const MAX_CORDIC_ITERS: u32 = 120;
 
-/// The CORDIC's constants, raw in their registers' formats, with their overflow flags.
+/// The CORDIC's constants, raw in their registers' formats, with their overflow flags: what
+/// the datapath reads and what the RTL emitter writes into its ROM (one source, so the two
+/// cannot round a constant differently).
 #[derive(Clone, Debug, Default)]
-pub(super) struct Cordic {
-    #[allow(dead_code)]
+pub struct Cordic {
     pub iters: u32,
     /// atan(2^-i), raw in cz.
     pub atan: Vec<i128>,

@@ -6,60 +6,9 @@
 use super::{add_sub, dot_r, dt_rom, either, signed, views, word, Arm, Emitter, IterArms, AXES};
 use crate::back::net::{Net, Nets};
 use crate::config::{RegId, Sized};
-use crate::datapath::{cordic_iters, SetupStep};
-use crate::fixed_point::{Format, Fx, OverflowMode};
+use crate::datapath::{Cordic, SetupStep};
+use crate::fixed_point::Format;
 use std::fmt::Write;
-
-/// The CORDIC's ROM constants, as the model rounds them when the design is built: atan(2^-i)
-/// and π/2 nearest-even into cz, 1/K_n into cx and cy, each with its overflow flag (a constant
-/// of the design point, counted whenever the step that reads it runs).
-struct Constants {
-    n: u32,
-    atan: Vec<i128>,
-    half_pi: i128,
-    inv_gain_x: i128,
-    inv_gain_y: i128,
-    ovf_z: bool,
-    ovf_x: bool,
-    ovf_y: bool,
-}
-
-impl Constants {
-    fn new(e: &impl Emitter) -> Constants {
-        let n = cordic_iters(e.dp().config());
-        let o = e.dp().config().overflow;
-        let rom = |v: f64, f: Format, o: OverflowMode| {
-            let (x, ovf) = Fx::from_f64(v, f, o).expect("finite constant");
-            (x.raw(), ovf)
-        };
-        let (fz, fx, fy) = (e.fmt(RegId::Cz), e.fmt(RegId::Cx), e.fmt(RegId::Cy));
-        let mut ovf_z = false;
-        let atan = (0..n)
-            .map(|i| {
-                let (raw, ov) = rom((2f64).powi(-(i as i32)).atan(), fz, o);
-                ovf_z |= ov;
-                raw
-            })
-            .collect();
-        let (half_pi, ov) = rom(std::f64::consts::FRAC_PI_2, fz, o);
-        ovf_z |= ov;
-        let gain: f64 = (0..n)
-            .map(|i| (1.0 + (2f64).powi(-2 * i as i32)).sqrt())
-            .product();
-        let (inv_gain_x, ovf_x) = rom(1.0 / gain, fx, o);
-        let (inv_gain_y, ovf_y) = rom(1.0 / gain, fy, o);
-        Constants {
-            n,
-            atan,
-            half_pi,
-            inv_gain_x,
-            inv_gain_y,
-            ovf_z,
-            ovf_x,
-            ovf_y,
-        }
-    }
-}
 
 fn bit(b: bool) -> &'static str {
     if b {
@@ -81,7 +30,8 @@ fn bits_for(n: u32) -> u32 {
 
 pub(super) fn setup_step(e: &impl Emitter, nets: &mut Nets, k: usize, step: SetupStep) -> Arm {
     let mut arm = Arm::default();
-    let cs = Constants::new(e);
+    // the model's own constants (atan(2^-i), π/2, 1/K_n and their overflow flags)
+    let cs = e.dp().cordic();
     let f = |r| e.fmt(r);
     match step {
         SetupStep::RecPrep => {
@@ -225,7 +175,7 @@ pub(super) fn setup_step(e: &impl Emitter, nets: &mut Nets, k: usize, step: Setu
 /// `x = q_cx(x + y·2^-i)`, `y = q_cy(y − x·2^-i)`, `z = q_cz(z + atan_i)`, else the opposite
 /// signs. i is the step counter's distance from the pass's first step; y·2^-i is exact as y
 /// shifted left by n − 1 − i at n − 1 more fraction bits.
-fn cordic(e: &impl Emitter, nets: &mut Nets, cs: &Constants, arm: &mut Arm) {
+fn cordic(e: &impl Emitter, nets: &mut Nets, cs: &Cordic, arm: &mut Arm) {
     let dp = e.dp();
     let at = |want: fn(&SetupStep) -> bool| {
         dp.schedule().iter().position(want).expect("a CORDIC pass") as u64 + 1
@@ -233,7 +183,7 @@ fn cordic(e: &impl Emitter, nets: &mut Nets, cs: &Constants, arm: &mut Arm) {
     let v0 = at(|s| *s == SetupStep::Vector(0));
     let r0 = at(|s| *s == SetupStep::Rotate(0));
     let sb = e.step_bits();
-    let n = cs.n;
+    let n = cs.iters;
     let ib = bits_for(n - 1);
     let (fx, fy, fz) = (e.fmt(RegId::Cx), e.fmt(RegId::Cy), e.fmt(RegId::Cz));
     let x = nets.view("s_cx", fx);
@@ -303,7 +253,7 @@ fn cordic(e: &impl Emitter, nets: &mut Nets, cs: &Constants, arm: &mut Arm) {
 }
 
 /// `atan_rom`: atan(2^-i) raw in cz for i = 0 .. n − 1, addressed by `ci`.
-fn atan_rom(nets: &mut Nets, cs: &Constants, fz: Format, ci: &str, ib: u32) {
+fn atan_rom(nets: &mut Nets, cs: &Cordic, fz: Format, ci: &str, ib: u32) {
     let zw = fz.width();
     writeln!(
         nets.text,
