@@ -99,7 +99,7 @@ pub(super) fn setup_step(e: &impl Emitter, nets: &mut Nets, k: usize, step: Setu
             arm.flag(RegId::Cy, either(&rneg, &cy_nr.ovf, &cy_sp.ovf));
             arm.flag(RegId::Cz, format!("{rneg} & {}", bit(cs.ovf_z)));
         }
-        SetupStep::Vector(_) | SetupStep::Rotate(_) => cordic(e, nets, &cs, &mut arm),
+        SetupStep::Vector(_) | SetupStep::Rotate(_) => cordic(e, nets, cs, &mut arm),
         SetupStep::RecTheta => {
             let z = nets.view("s_cz", f(RegId::Cz));
             let dt = nets.view("s_dt", f(RegId::Dt));
