@@ -500,6 +500,31 @@ mod tests {
     use crate::Datapath;
     use proptest::prelude::*;
 
+    /// The `--frac` design point with these modes and every register's width moved by `dw`
+    /// (kept in 2..=max_width) and its fraction by `df`; a move that makes no format is skipped.
+    fn moved(
+        frac: u32,
+        max_len: u32,
+        h: HMethod,
+        rounding: Rounding,
+        overflow: OverflowMode,
+        tweaks: &[(i32, i32)],
+        max_width: i32,
+    ) -> DatapathConfig {
+        let mut cfg = DatapathConfig::from_frac(frac, None, None, max_len).unwrap();
+        cfg.h = h;
+        cfg.rounding = rounding;
+        cfg.overflow = overflow;
+        for (reg, &(dw, df)) in RegId::ALL.into_iter().zip(tweaks) {
+            let f = cfg.formats.get(reg);
+            let w = (f.width() as i32 + dw).clamp(2, max_width) as u32;
+            if let Ok(nf) = Format::new(f.is_signed(), w, f.frac() + df) {
+                cfg.formats.set(reg, nf);
+            }
+        }
+        cfg
+    }
+
     /// Design points near the `--frac` shorthand that this path plans: every register moved by
     /// a few bits (narrow ones overflow and wrap or saturate), every h method and mode.
     fn narrow_point() -> impl Strategy<Value = DatapathConfig> {
@@ -518,18 +543,7 @@ mod tests {
             prop::collection::vec((-6i32..=6, -4i32..=4), RegId::ALL.len()),
         )
             .prop_map(|(frac, max_len, h, rounding, overflow, tweaks)| {
-                let mut cfg = DatapathConfig::from_frac(frac, None, None, max_len).unwrap();
-                cfg.h = h;
-                cfg.rounding = rounding;
-                cfg.overflow = overflow;
-                for (reg, (dw, df)) in RegId::ALL.into_iter().zip(tweaks) {
-                    let f = cfg.formats.get(reg);
-                    let w = (f.width() as i32 + dw).clamp(2, 62) as u32;
-                    if let Ok(nf) = Format::new(f.is_signed(), w, f.frac() + df) {
-                        cfg.formats.set(reg, nf);
-                    }
-                }
-                cfg
+                moved(frac, max_len, h, rounding, overflow, &tweaks, 62)
             })
             .prop_filter("planned narrow", |c| {
                 Datapath::new(c.clone()).is_ok_and(|dp| dp.narrow.is_some())
@@ -554,19 +568,7 @@ mod tests {
             prop::collection::vec((-8i32..=30, -6i32..=28), RegId::ALL.len()),
         )
             .prop_map(|(frac, max_len, h, rounding, overflow, tweaks)| {
-                let mut cfg = DatapathConfig::from_frac(frac, None, None, max_len).unwrap();
-                cfg.h = h;
-                cfg.rounding = rounding;
-                cfg.overflow = overflow;
-                for (reg, (dw, df)) in RegId::ALL.into_iter().zip(tweaks) {
-                    let f = cfg.formats.get(reg);
-                    let w = (f.width() as i32 + dw).clamp(2, 64) as u32;
-                    let fr = f.frac() + df;
-                    if let Ok(nf) = Format::new(f.is_signed(), w, fr) {
-                        cfg.formats.set(reg, nf);
-                    }
-                }
-                cfg
+                moved(frac, max_len, h, rounding, overflow, &tweaks, 64)
             })
             .prop_filter("buildable", |c| Datapath::new(c.clone()).is_ok())
     }
